@@ -1,0 +1,30 @@
+// ibis validate FILE...: checks worlds, robots, experiments, controller files, teleop scripts.
+#include <iostream>
+
+#include "commands.h"
+#include "ibis/core/error.h"
+#include "ibis/experiment/validate.h"
+
+namespace ibis::apps {
+
+void addValidateCommand(CLI::App& app, Commands& commands) {
+  auto* cmd = app.add_subcommand("validate", "Check input files (world, robot, experiment, controller, teleop CSV); exit 0 if all are valid, 2 otherwise");
+  auto files = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("files", *files, "Files to check")->required()->check(CLI::ExistingFile);
+  cmd->callback([files, &commands] {
+    commands.selected = [files] {
+      int rc = 0;
+      for (const std::string& f : *files) {
+        try {
+          std::cout << f << ": ok: " << experiment::validateFile(f) << "\n";
+        } catch (const ConfigError& e) {
+          std::cerr << "error: " << e.what() << "\n";
+          rc = 2;
+        }
+      }
+      return rc;
+    };
+  });
+}
+
+}  // namespace ibis::apps

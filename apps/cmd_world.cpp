@@ -1,0 +1,46 @@
+// ibis world export WORLD --octomap FILE.bt [--scene FILE.3Dscene]
+#include <iostream>
+
+#include "commands.h"
+#include "ibis/mrpt/octomap_export.h"
+#include "ibis/mrpt/scene.h"
+#include "ibis/world/world.h"
+
+namespace ibis::apps {
+
+void addWorldCommand(CLI::App& app, Commands& commands) {
+  auto* world_cmd = app.add_subcommand("world", "World tools");
+  world_cmd->require_subcommand(1);
+  auto* cmd = world_cmd->add_subcommand("export", "Export a world as an OctoMap (.bt, readable by octomap-tools/octovis) and/or an MRPT 3D scene (.3Dscene)");
+  struct Args {
+    std::string world, octomap, scene;
+    double resolution_m{0.1};
+    bool ground{false};
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("world", a->world, "World file (maps/*.yaml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--octomap", a->octomap, "Output OctoMap binary tree (.bt)");
+  cmd->add_option("--scene", a->scene, "Output MRPT scene (.3Dscene)");
+  cmd->add_option("--resolution", a->resolution_m, "OctoMap voxel size [m]")->check(CLI::Range(0.01, 2.0))->capture_default_str();
+  cmd->add_flag("--ground", a->ground, "Also voxelise the ground layer (with holes cut out)");
+  cmd->callback([a, &commands] {
+    commands.selected = [a] {
+      if (a->octomap.empty() && a->scene.empty()) {
+        std::cerr << "error: world export: give --octomap FILE.bt and/or --scene FILE.3Dscene\n";
+        return 2;
+      }
+      const world::World w = world::loadWorld(a->world);
+      if (!a->octomap.empty()) {
+        exportOctomap(w, a->octomap, a->resolution_m, a->ground);
+        std::cout << "wrote " << a->octomap << "\n";
+      }
+      if (!a->scene.empty()) {
+        saveMrptScene(w, a->scene);
+        std::cout << "wrote " << a->scene << "\n";
+      }
+      return 0;
+    };
+  });
+}
+
+}  // namespace ibis::apps

@@ -1,0 +1,14 @@
+#include "commands.h"
+
+namespace ibis::apps {
+
+const char* versionString() { return "ibis 0.1.0"; }
+
+void registerCommands(CLI::App& app, Commands& commands) {
+  addValidateCommand(app, commands);
+  addWorldCommand(app, commands);
+  addDriveCommand(app, commands);
+  addRunCommand(app, commands);
+}
+
+}  // namespace ibis::apps

@@ -1,0 +1,66 @@
+#pragma once
+/// The IBIS semiautonomy controller (paper.md §3): four weighted sub-behaviours
+///   u_i = sum_j c_j u_ij,  i in {L, R}
+/// (1 goal heading, 2 speed, 3 modified VFH on the 101 scanner beams, 4 Braitenberg map of the
+/// rangefinders), weights c1 = c2 = 1, c3 = 0.6 (0 when the scanner has failed),
+/// c4 = 0.4 alpha(n) with n failed rangefinders, a WaterTank that switches composite behaviours,
+/// and the modes semiautonomy / teleoperation / emergency stop / aborted.
+/// Pure C++: inputs are what the robot's navigation controller receives (sensor readings, the
+/// pose estimate of the position controller, failure flags), never ground truth.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "ibis/core/geometry.h"
+#include "ibis/core/readings.h"
+#include "ibis/core/sensor_specs.h"
+
+namespace ibis::io {
+class Node;
+}
+
+namespace ibis::control {
+
+enum class Mode { Semiautonomy, Teleoperation, EmergencyStop, Aborted, GoalReached };
+enum class Behaviour { GoToGoalAvoid, FollowObstacleLeft, FollowObstacleRight };
+const char* toString(Mode m);
+const char* toString(Behaviour b);
+
+struct WheelSpeeds {
+  double left_mps{0.0};
+  double right_mps{0.0};
+};
+
+/// Which environmental sensors the controller currently treats as failed (set by failure detection).
+struct SensorHealth {
+  bool scanner_failed{false};
+  std::vector<bool> rangefinder_failed;  ///< one per rangefinder, robot-file order
+  [[nodiscard]] int failedRangefinders() const;
+};
+
+/// Everything one control step consumes.
+struct ControllerInput {
+  double t_s{0.0};
+  Pose2 X_WB_estimate;       ///< from localisation (GPS/INS), not ground truth
+  double speed_mps{0.0};     ///< measured forward speed (odometry)
+  Vec2 goal_W{0.0, 0.0};
+  const SensorFrame* sensors{nullptr};
+  SensorHealth health;
+  /// Operator command, used in teleoperation mode.
+  WheelSpeeds operator_command;
+};
+
+/// Everything one control step produces (logged per step in timeseries.csv).
+struct ControllerOutput {
+  WheelSpeeds command;                        ///< u_L, u_R (total, after the speed cap)
+  std::array<WheelSpeeds, 4> sub_behaviour;   ///< u_Lj, u_Rj, j = 1..4 (before weighting)
+  std::array<double, 4> weights{};            ///< c1..c4
+  double water_tank_level{0.0};
+  Behaviour behaviour{Behaviour::GoToGoalAvoid};
+  Mode mode{Mode::Semiautonomy};
+  double goal_distance_m{0.0};
+  double goal_heading_error_rad{0.0};
+  double nearest_obstacle_m{0.0};
+};
+
+}  // namespace ibis::control

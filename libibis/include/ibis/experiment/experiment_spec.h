@@ -1,0 +1,66 @@
+#pragma once
+/// An experiment file (experiments/**/*.yaml): a world, a robot, the controller parameters, the
+/// scenario (start, goal, Tmax), the loop timing, the operator, and one or more runs (seeds).
+///
+///   name: sim1
+///   world: ../../maps/paper.yaml          # paths are relative to this file
+///   robot: ../robots/ibis.yaml
+///   controller: ../controllers/ibis_default.yaml   # a file, or an inline map of parameters
+///   start: {x_m: 0, y_m: 0, yaw_deg: 0}    # optional: default from the world
+///   goal: {x_m: 25.5, y_m: 0}              # optional: default from the world
+///   t_max_s: 100                           # the study's Tmax
+///   dt_s: 0.01                             # simulation step (physics; sensors and controller run at their own rates)
+///   operator: {start_mode: semiautonomy, teleop_file: drive.csv, abort_t_s: 60}   # all optional
+///   reference: {source: "Table 1", E_m2s: 8533, S_mps: 0.284, s_m: 28.2, T_s: 38.8, vmax_mps: 1.34, vmean_mps: 0.726}
+///   runs: [{name: sim1, seed: 1}]
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ibis/control/params.h"
+#include "ibis/sensors/robot_file.h"
+#include "ibis/world/world.h"
+
+namespace ibis::experiment {
+
+struct RunSpec {
+  std::string name;
+  std::uint64_t seed{1};
+};
+
+struct OperatorSpec {
+  std::string start_mode{"semiautonomy"};  ///< semiautonomy | teleoperation
+  std::string teleop_file;                 ///< CSV t_s,left_mps,right_mps (resolved path), optional
+  std::optional<double> abort_t_s;         ///< the operator aborts the run at this time
+};
+
+/// Index values a run is compared against (e.g. the study's Table 1).
+struct ReferenceIndices {
+  std::string source;
+  std::map<std::string, double> values;  ///< keys as in summary.json: E_m2s, S_mps, s_m, T_s, vmax_mps, vmean_mps
+};
+
+struct ExperimentSpec {
+  std::string name;
+  std::string source_file;
+  std::string world_file, robot_file, controller_file;
+  world::World world;
+  sensors::RobotDescription robot;
+  control::ControllerParams controller;
+  Pose2 start;
+  Vec2 goal_m{0.0, 0.0};
+  double t_max_s{100.0};
+  double dt_s{0.01};
+  double failure_t_s{0.0};  ///< start of the vmax window (the study's t0); 0 without a failure
+  OperatorSpec op;
+  std::optional<ReferenceIndices> reference;
+  std::vector<RunSpec> runs;
+};
+
+/// Loads and validates an experiment file and everything it names (world, robot, controller,
+/// teleop script). ConfigError with file:line: key on any problem.
+[[nodiscard]] ExperimentSpec loadExperiment(const std::string& path);
+
+}  // namespace ibis::experiment

@@ -1,0 +1,49 @@
+#pragma once
+/// The closed loop of one run: simulator -> sensors -> IBIS navigator (an MRPT CWaypointsNavigator
+/// driving the simulator through a CRobot2NavInterface) -> wheel commands -> simulator, at a fixed
+/// step, with the controller and every sensor at their own rates, until the goal is reached
+/// (e <= 0.5 m) or Tmax. Scored with the study's indices (metrics::computeIndices).
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ibis/experiment/experiment_spec.h"
+#include "ibis/metrics/indices.h"
+
+namespace ibis::experiment {
+
+struct RunOutputs {
+  std::string dir;          ///< where summary.json, timeseries.csv, provenance.json go; empty = no files
+  std::string rawlog_file;  ///< MRPT rawlog (observations only); empty = none
+  std::string navlog_file;  ///< MRPT navlog (CLogFileRecord per control step); empty = none
+  std::string command_line; ///< recorded in provenance.json
+};
+
+struct RunResult {
+  std::string name;
+  std::uint64_t seed{0};
+  metrics::QualityIndices indices;
+  int collisions{0};
+  double min_clearance_m{0.0};
+  double duration_s{0.0};          ///< simulated time at the end of the run
+  double final_goal_distance_m{0.0};
+  std::map<std::string, double> behaviour_time_s;  ///< time spent in each composite behaviour
+  std::map<std::string, double> mode_time_s;       ///< time spent in each mode
+  int behaviour_switches{0};
+  int handovers{0};                ///< switches from semiautonomy to teleoperation
+  bool emergency_stop{false};
+  bool aborted{false};
+  long control_steps{0};
+};
+
+/// Runs one run of `spec`. Deterministic: the same (spec, run) gives the same bytes in every file.
+[[nodiscard]] RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutputs& outputs);
+
+/// summary.json content for a result (stable key order; infinite values as null).
+[[nodiscard]] std::string summaryJson(const RunResult& result);
+
+/// The console table: one row per run with the six indices and the safety figures, and when the
+/// experiment has a reference, a row with the reference values and the relative differences.
+[[nodiscard]] std::string formatResultsTable(const ExperimentSpec& spec, const std::vector<RunResult>& results);
+
+}  // namespace ibis::experiment

@@ -1,0 +1,56 @@
+#pragma once
+/// Robot-body contact and clearance with exact 2D geometry on the footprint rectangle, with a
+/// height test against each obstacle's vertical extent (overhangs below the robot's top count).
+#include <cstdint>
+#include <vector>
+
+#include "ibis/core/geometry.h"
+#include "ibis/world/world.h"
+
+namespace ibis::world {
+
+/// The robot's body: a rectangle centred at (x_offset_m, 0) in the body frame, spanning
+/// [0, height_m] above the ground.
+struct Footprint {
+  double length_m{1.3};
+  double width_m{0.85};
+  double height_m{0.95};
+  double x_offset_m{0.0};
+};
+
+struct Contact {
+  int kind{0};   ///< 1 box, 2 cylinder, 3 hole (the body's centre is over a pit)
+  int index{-1};
+};
+
+class ContactChecker {
+ public:
+  /// Keeps a reference to `world` (which must outlive it and not change). The queries are const but
+  /// share a mutable visit stamp: use one checker per thread.
+  explicit ContactChecker(const World& world, double cell_size_m = 2.0);
+  /// All obstacles that the footprint at X_WB overlaps (touching counts).
+  [[nodiscard]] std::vector<Contact> contacts(const Pose2& X_WB, const Footprint& fp) const;
+  [[nodiscard]] bool inContact(const Pose2& X_WB, const Footprint& fp) const;
+  /// Smallest 2D distance from the footprint to any obstacle that it could hit (0 when in contact),
+  /// searched up to `search_radius_m` (returns search_radius_m when nothing is closer).
+  [[nodiscard]] double clearance(const Pose2& X_WB, const Footprint& fp, double search_radius_m = 20.0) const;
+
+ private:
+  /// Calls f(id) once for every obstacle registered in cells [ix0..ix1] x [iy0..iy1] (clamped).
+  template <class F>
+  void forCells(int ix0, int ix1, int iy0, int iy1, std::uint32_t mark, F&& f) const;
+  [[nodiscard]] std::uint32_t nextMark() const;
+
+  const World& world_;
+  double cell_size_m_;
+  int nx_{0}, ny_{0};
+  double x0_{0.0}, y0_{0.0};
+  // Obstacle ids: (kind << 28) | index with kind 1 box, 2 cylinder, 3 hole (as Contact::kind).
+  std::vector<std::vector<std::uint32_t>> cells_;
+  std::vector<std::uint32_t> outside_;
+  std::vector<std::uint32_t> stamp_offset_;  ///< first flat stamp slot per kind (index 1..3)
+  mutable std::vector<std::uint32_t> stamp_;  ///< visit marks (not thread safe: one checker per thread)
+  mutable std::uint32_t stamp_counter_{0};
+};
+
+}  // namespace ibis::world

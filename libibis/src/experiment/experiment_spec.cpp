@@ -1,0 +1,107 @@
+#include "ibis/experiment/experiment_spec.h"
+
+#include <filesystem>
+#include <set>
+
+#include "ibis/control/teleop_script.h"
+#include "ibis/io/yaml.h"
+
+namespace ibis::experiment {
+namespace {
+
+std::string requireExistingFile(const io::Node& n) {
+  const std::string p = n.resolvePath(n.asString());
+  if (!std::filesystem::is_regular_file(p)) n.fail("file not found: " + p);
+  return p;
+}
+
+}  // namespace
+
+ExperimentSpec loadExperiment(const std::string& path) {
+  const io::Node root = io::Node::loadFile(path);
+  root.allowKeys({"name", "description", "world", "robot", "controller", "start", "goal", "t_max_s", "dt_s",
+                  "failure_t_s", "operator", "reference", "runs"});
+  ExperimentSpec s;
+  s.source_file = path;
+  s.name = root.getString("name", std::filesystem::path(path).stem().string());
+
+  s.world_file = requireExistingFile(root.at("world"));
+  s.world = world::loadWorld(s.world_file);
+  s.robot_file = requireExistingFile(root.at("robot"));
+  s.robot = sensors::loadRobot(s.robot_file);
+
+  if (const auto c = root.find("controller")) {
+    if (c->isScalar()) {
+      s.controller_file = requireExistingFile(*c);
+      const io::Node cf = io::Node::loadFile(s.controller_file);
+      cf.allowKeys({"controller"});
+      s.controller = control::parseControllerParams(cf.at("controller"));
+    } else {
+      s.controller = control::parseControllerParams(*c);
+    }
+  }
+
+  s.start = s.world.start;
+  if (const auto st = root.find("start")) {
+    st->allowKeys({"x_m", "y_m", "yaw_deg"});
+    s.start = Pose2{st->requireDouble("x_m"), st->requireDouble("y_m"), st->getAngleDeg("yaw_deg", 0.0, -360, 360)};
+    if (!s.world.bounds.contains(s.start.position())) st->fail("start lies outside the world bounds");
+    if (world::pointInsideObstacle(s.world, s.start.position(), 0.5 * s.robot.platform.width_m))
+      st->fail("start lies inside (or within half a robot width of) an obstacle");
+  }
+  s.goal_m = s.world.goal_m;
+  if (const auto g = root.find("goal")) {
+    g->allowKeys({"x_m", "y_m"});
+    s.goal_m = Vec2(g->requireDouble("x_m"), g->requireDouble("y_m"));
+    if (!s.world.bounds.contains(s.goal_m)) g->fail("goal lies outside the world bounds");
+    if (world::pointInsideObstacle(s.world, s.goal_m)) g->fail("goal lies inside an obstacle");
+  }
+  s.t_max_s = root.getDouble("t_max_s", 100.0, 0.1, 1e5);
+  s.dt_s = root.getDouble("dt_s", 0.01, 1e-4, 0.1);
+  s.failure_t_s = root.getDouble("failure_t_s", 0.0, 0.0, s.t_max_s);
+  const double control_period_s = 1.0 / s.controller.control_rate_hz;
+  if (control_period_s + 1e-12 < s.dt_s)
+    root.fail("dt_s (" + std::to_string(s.dt_s) + " s) is longer than the control period (" +
+              std::to_string(control_period_s) + " s): lower dt_s or the control rate");
+
+  if (const auto op = root.find("operator")) {
+    op->allowKeys({"start_mode", "teleop_file", "abort_t_s"});
+    s.op.start_mode = op->getChoice("start_mode", "semiautonomy", {"semiautonomy", "teleoperation"});
+    if (const auto tf = op->find("teleop_file")) {
+      s.op.teleop_file = requireExistingFile(*tf);
+      (void)control::TeleopScript::load(s.op.teleop_file);  // validate now, before any run
+    }
+    if (op->has("abort_t_s")) s.op.abort_t_s = op->getDouble("abort_t_s", 0.0, 0.0, 1e5);
+    if (s.op.start_mode == "teleoperation" && s.op.teleop_file.empty())
+      op->fail("start_mode teleoperation needs a teleop_file");
+  }
+
+  if (const auto ref = root.find("reference")) {
+    static const std::vector<std::string> kKeys = {"E_m2s", "S_mps", "s_m", "T_s", "vmax_mps", "vmean_mps"};
+    std::vector<std::string> allowed = kKeys;
+    allowed.push_back("source");
+    ref->allowKeys(allowed);
+    ReferenceIndices r;
+    r.source = ref->getString("source", "reference");
+    for (const auto& k : kKeys)
+      if (ref->has(k)) r.values[k] = ref->getDouble(k, 0.0, 0.0, 1e9);
+    s.reference = r;
+  }
+
+  const io::Node runs = root.at("runs");
+  runs.expectSequence();
+  if (runs.size() == 0) runs.fail("needs at least one run");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const io::Node r = runs[i];
+    r.allowKeys({"name", "seed"});
+    RunSpec rs;
+    rs.name = r.getString("name", "run" + std::to_string(i));
+    rs.seed = static_cast<std::uint64_t>(r.getInt("seed", 1, 0));
+    if (!names.insert(rs.name).second) r.at("name").fail("duplicate run name '" + rs.name + "'");
+    s.runs.push_back(rs);
+  }
+  return s;
+}
+
+}  // namespace ibis::experiment
