@@ -41,6 +41,8 @@ class RayCaster {
   };
   [[nodiscard]] double intersectSolid(std::uint32_t id, const Ray3& ray) const;
   [[nodiscard]] double pitExit(const HoleData& h, const Ray3& ray) const;
+  /// A hole (other than `exclude`) whose open volume contains (x, y, z), or -1.
+  [[nodiscard]] int findHole(double x, double y, double z, int exclude) const;
 
   const World& world_;
   double cell_size_m_;
@@ -48,8 +50,8 @@ class RayCaster {
   int nx_{0}, ny_{0};
   double x0_{0.0}, y0_{0.0};
   // Solid obstacle ids: boxes are 0..nb-1, cylinders nb..nb+nc-1 (one flat id space for the stamp).
-  // cells_[iy * nx_ + ix] lists the solids whose 2D bounding box covers that cell; it is flattened
-  // into cell_begin_/cell_items_ (CSR) for cache-friendly traversal. Holes have their own CSR lists
+  // cells_[iy * nx_ + ix] lists the solids whose 2D bounding box covers that cell while building; it
+  // is then flattened into cell_begin_/cell_items_ (CSR) for cache-friendly traversal and cleared. Holes have their own CSR lists
   // (only needed at the ground hit point).
   std::vector<std::vector<std::uint32_t>> cells_;
   std::vector<std::uint32_t> cell_begin_, cell_items_;

@@ -1,0 +1,1011 @@
+# Benchmark world: 1000 small obstacles (45 % boxes, 40 % cylinders, 10 % holes, 5 % overhangs) spread
+# uniformly over 200 x 200 m, none within 4 m of the start (0, 0) or the goal (60, 40). Used to show that
+# ray-casting cost does not grow with the obstacle count. Names default to <type><index>.
+# Generated once, deterministically (Python random.Random(1000); x, y ~ U(-99, 99); sides U(0.3, 1.5) m,
+# heights U(0.3, 2.0) m, yaw from {0, 10, 20, 30, 45, 60, 75} deg); the file is the reference, not the script.
+name: field1000
+bounds: {x_min_m: -100, x_max_m: 100, y_min_m: -100, y_max_m: 100}
+origin: {latitude_deg: 52.2297, longitude_deg: 21.0122, height_m: 100}
+start: {x_m: 0, y_m: 0, yaw_deg: 0}
+goal: {x_m: 60, y_m: 40}
+obstacles:
+  - {type: box, x_m: 54.92, y_m: 33.63, length_m: 0.38, width_m: 0.5, yaw_deg: 20, height_m: 1.96}
+  - {type: box, x_m: -12.38, y_m: -55.08, length_m: 0.89, width_m: 0.54, yaw_deg: 60, height_m: 1.43}
+  - {type: box, x_m: -53.92, y_m: -8.3, length_m: 0.88, width_m: 0.85, yaw_deg: 60, height_m: 1.51}
+  - {type: box, x_m: -16.69, y_m: 76.83, length_m: 0.94, width_m: 1.16, yaw_deg: 75, height_m: 1.61}
+  - {type: hole, x_m: -55.8, y_m: 8.82, length_m: 0.43, width_m: 0.49, yaw_deg: 60, depth_m: 0.23}
+  - {type: hole, x_m: -36.82, y_m: -95.73, length_m: 0.92, width_m: 1.22, yaw_deg: 20, depth_m: 0.25}
+  - {type: overhang, x_m: 80.65, y_m: -23.54, length_m: 0.58, width_m: 1.04, yaw_deg: 10, z_min_m: 1.36, height_m: 0.46}
+  - {type: cylinder, x_m: -40.83, y_m: -8.28, radius_m: 0.43, height_m: 1.92}
+  - {type: cylinder, x_m: -88.18, y_m: -9.94, radius_m: 0.33, height_m: 1.85}
+  - {type: hole, x_m: -25.66, y_m: -58.35, length_m: 1.2, width_m: 1.33, yaw_deg: 60, depth_m: 0.92}
+  - {type: cylinder, x_m: -32.24, y_m: 51.17, radius_m: 0.27, height_m: 1.58}
+  - {type: box, x_m: 72.78, y_m: 85.6, length_m: 1.22, width_m: 0.8, yaw_deg: 20, height_m: 0.85}
+  - {type: box, x_m: 12.14, y_m: 17.99, length_m: 0.79, width_m: 1.04, yaw_deg: 30, height_m: 0.94}
+  - {type: box, x_m: 3.81, y_m: -94.16, length_m: 0.35, width_m: 0.54, yaw_deg: 0, height_m: 0.48}
+  - {type: box, x_m: -59.4, y_m: -71.13, length_m: 0.62, width_m: 0.55, yaw_deg: 45, height_m: 0.88}
+  - {type: box, x_m: 44.87, y_m: 26.09, length_m: 1.2, width_m: 0.74, yaw_deg: 75, height_m: 1.76}
+  - {type: box, x_m: -82.09, y_m: -43.66, length_m: 1.03, width_m: 1.04, yaw_deg: 20, height_m: 0.7}
+  - {type: cylinder, x_m: -70.49, y_m: 53.9, radius_m: 0.29, height_m: 0.75}
+  - {type: hole, x_m: 3.65, y_m: 40.38, length_m: 1.35, width_m: 0.34, yaw_deg: 60, depth_m: 0.98}
+  - {type: hole, x_m: 98.05, y_m: 20.99, length_m: 0.77, width_m: 1.5, yaw_deg: 60, depth_m: 0.56}
+  - {type: box, x_m: -43.89, y_m: 27.37, length_m: 1.34, width_m: 1.25, yaw_deg: 0, height_m: 0.66}
+  - {type: box, x_m: 63.49, y_m: -31.97, length_m: 1.0, width_m: 1.19, yaw_deg: 75, height_m: 0.54}
+  - {type: box, x_m: 8.94, y_m: 83.87, length_m: 1.04, width_m: 1.17, yaw_deg: 60, height_m: 1.48}
+  - {type: cylinder, x_m: 52.27, y_m: -60.17, radius_m: 0.35, height_m: 0.98}
+  - {type: box, x_m: -35.39, y_m: 53.21, length_m: 0.52, width_m: 0.65, yaw_deg: 10, height_m: 1.4}
+  - {type: cylinder, x_m: -42.56, y_m: 52.48, radius_m: 0.53, height_m: 1.11}
+  - {type: cylinder, x_m: -46.79, y_m: 71.0, radius_m: 0.59, height_m: 1.76}
+  - {type: cylinder, x_m: 50.5, y_m: -70.26, radius_m: 0.57, height_m: 1.22}
+  - {type: box, x_m: -68.7, y_m: 65.41, length_m: 1.23, width_m: 0.81, yaw_deg: 10, height_m: 1.72}
+  - {type: box, x_m: 92.34, y_m: 35.7, length_m: 1.26, width_m: 0.95, yaw_deg: 60, height_m: 1.08}
+  - {type: cylinder, x_m: -22.88, y_m: 10.07, radius_m: 0.57, height_m: 1.06}
+  - {type: box, x_m: 79.28, y_m: -10.3, length_m: 1.34, width_m: 0.38, yaw_deg: 75, height_m: 1.28}
+  - {type: hole, x_m: 28.69, y_m: -92.47, length_m: 0.46, width_m: 0.34, yaw_deg: 75, depth_m: 0.99}
+  - {type: box, x_m: -7.98, y_m: 29.91, length_m: 0.65, width_m: 1.46, yaw_deg: 30, height_m: 0.83}
+  - {type: box, x_m: -83.97, y_m: -1.17, length_m: 0.6, width_m: 1.06, yaw_deg: 20, height_m: 0.39}
+  - {type: overhang, x_m: -58.97, y_m: -8.88, length_m: 1.09, width_m: 0.57, yaw_deg: 20, z_min_m: 1.0, height_m: 0.22}
+  - {type: overhang, x_m: -12.91, y_m: 1.53, length_m: 1.39, width_m: 0.48, yaw_deg: 30, z_min_m: 1.4, height_m: 0.23}
+  - {type: box, x_m: -18.79, y_m: -60.43, length_m: 0.41, width_m: 0.83, yaw_deg: 20, height_m: 1.13}
+  - {type: hole, x_m: -93.07, y_m: -2.41, length_m: 1.1, width_m: 0.8, yaw_deg: 10, depth_m: 0.31}
+  - {type: overhang, x_m: 7.74, y_m: 77.56, length_m: 1.16, width_m: 1.07, yaw_deg: 0, z_min_m: 1.1, height_m: 0.47}
+  - {type: box, x_m: -80.18, y_m: 37.25, length_m: 1.21, width_m: 1.46, yaw_deg: 0, height_m: 1.69}
+  - {type: cylinder, x_m: 85.76, y_m: 48.87, radius_m: 0.74, height_m: 1.53}
+  - {type: hole, x_m: 80.21, y_m: -24.46, length_m: 0.46, width_m: 0.9, yaw_deg: 45, depth_m: 0.9}
+  - {type: box, x_m: 14.75, y_m: -23.4, length_m: 0.98, width_m: 1.07, yaw_deg: 60, height_m: 1.38}
+  - {type: cylinder, x_m: 25.23, y_m: 96.49, radius_m: 0.35, height_m: 0.8}
+  - {type: cylinder, x_m: -63.4, y_m: 68.15, radius_m: 0.64, height_m: 1.25}
+  - {type: box, x_m: 21.58, y_m: 70.66, length_m: 0.54, width_m: 0.75, yaw_deg: 45, height_m: 0.43}
+  - {type: cylinder, x_m: -27.42, y_m: 24.76, radius_m: 0.59, height_m: 0.93}
+  - {type: cylinder, x_m: 3.69, y_m: 91.73, radius_m: 0.55, height_m: 1.3}
+  - {type: cylinder, x_m: 64.19, y_m: 14.05, radius_m: 0.4, height_m: 1.17}
+  - {type: cylinder, x_m: 96.66, y_m: 79.3, radius_m: 0.53, height_m: 1.27}
+  - {type: box, x_m: 57.0, y_m: 52.84, length_m: 0.99, width_m: 0.53, yaw_deg: 45, height_m: 1.96}
+  - {type: box, x_m: 11.2, y_m: 3.03, length_m: 1.4, width_m: 0.66, yaw_deg: 10, height_m: 1.64}
+  - {type: cylinder, x_m: -59.71, y_m: -31.71, radius_m: 0.64, height_m: 1.46}
+  - {type: box, x_m: -78.87, y_m: -19.61, length_m: 0.81, width_m: 0.85, yaw_deg: 0, height_m: 1.46}
+  - {type: cylinder, x_m: -73.63, y_m: -56.11, radius_m: 0.2, height_m: 0.49}
+  - {type: box, x_m: -54.73, y_m: 45.93, length_m: 0.7, width_m: 1.16, yaw_deg: 10, height_m: 0.37}
+  - {type: box, x_m: -7.17, y_m: -98.09, length_m: 0.87, width_m: 0.49, yaw_deg: 20, height_m: 0.64}
+  - {type: cylinder, x_m: -62.01, y_m: -70.56, radius_m: 0.2, height_m: 1.13}
+  - {type: box, x_m: -65.69, y_m: 38.96, length_m: 1.29, width_m: 1.18, yaw_deg: 10, height_m: 1.48}
+  - {type: box, x_m: -44.99, y_m: -64.33, length_m: 1.16, width_m: 0.39, yaw_deg: 10, height_m: 0.52}
+  - {type: box, x_m: 1.07, y_m: 36.14, length_m: 0.98, width_m: 1.17, yaw_deg: 10, height_m: 1.44}
+  - {type: cylinder, x_m: -96.82, y_m: -1.98, radius_m: 0.41, height_m: 0.8}
+  - {type: cylinder, x_m: -7.44, y_m: 50.99, radius_m: 0.2, height_m: 1.91}
+  - {type: box, x_m: 10.26, y_m: -82.83, length_m: 0.55, width_m: 0.85, yaw_deg: 20, height_m: 0.51}
+  - {type: box, x_m: -98.17, y_m: -29.64, length_m: 0.88, width_m: 1.4, yaw_deg: 75, height_m: 0.79}
+  - {type: box, x_m: -73.48, y_m: 59.79, length_m: 1.11, width_m: 1.4, yaw_deg: 20, height_m: 0.88}
+  - {type: cylinder, x_m: -30.92, y_m: 15.05, radius_m: 0.55, height_m: 0.75}
+  - {type: box, x_m: 49.57, y_m: 91.33, length_m: 0.43, width_m: 0.5, yaw_deg: 75, height_m: 1.0}
+  - {type: hole, x_m: -35.89, y_m: -93.48, length_m: 0.42, width_m: 0.85, yaw_deg: 75, depth_m: 0.49}
+  - {type: box, x_m: 75.28, y_m: 67.76, length_m: 1.39, width_m: 1.24, yaw_deg: 0, height_m: 1.46}
+  - {type: box, x_m: -3.99, y_m: -25.67, length_m: 0.68, width_m: 1.13, yaw_deg: 75, height_m: 0.68}
+  - {type: cylinder, x_m: 9.69, y_m: 30.97, radius_m: 0.68, height_m: 1.05}
+  - {type: box, x_m: 55.34, y_m: -94.6, length_m: 0.52, width_m: 0.69, yaw_deg: 10, height_m: 0.69}
+  - {type: hole, x_m: 24.12, y_m: 11.66, length_m: 0.94, width_m: 1.16, yaw_deg: 0, depth_m: 0.6}
+  - {type: cylinder, x_m: 9.98, y_m: 57.88, radius_m: 0.2, height_m: 1.93}
+  - {type: box, x_m: -38.32, y_m: -90.95, length_m: 0.43, width_m: 1.06, yaw_deg: 75, height_m: 1.8}
+  - {type: cylinder, x_m: -63.96, y_m: -83.75, radius_m: 0.51, height_m: 1.17}
+  - {type: box, x_m: -35.11, y_m: -81.62, length_m: 1.31, width_m: 1.33, yaw_deg: 20, height_m: 1.54}
+  - {type: box, x_m: -34.56, y_m: -34.11, length_m: 0.82, width_m: 0.85, yaw_deg: 30, height_m: 1.89}
+  - {type: box, x_m: -48.57, y_m: 59.02, length_m: 1.06, width_m: 0.98, yaw_deg: 20, height_m: 0.61}
+  - {type: cylinder, x_m: -38.71, y_m: 44.73, radius_m: 0.25, height_m: 0.78}
+  - {type: box, x_m: -90.85, y_m: 33.44, length_m: 0.45, width_m: 0.45, yaw_deg: 75, height_m: 1.95}
+  - {type: cylinder, x_m: -63.64, y_m: 14.38, radius_m: 0.58, height_m: 0.77}
+  - {type: box, x_m: -15.62, y_m: 11.66, length_m: 1.31, width_m: 1.15, yaw_deg: 45, height_m: 1.69}
+  - {type: box, x_m: -31.96, y_m: -46.54, length_m: 0.56, width_m: 0.96, yaw_deg: 45, height_m: 1.14}
+  - {type: overhang, x_m: 47.48, y_m: -92.47, length_m: 0.88, width_m: 1.47, yaw_deg: 30, z_min_m: 1.19, height_m: 0.45}
+  - {type: cylinder, x_m: -9.5, y_m: -9.14, radius_m: 0.62, height_m: 0.67}
+  - {type: box, x_m: -48.96, y_m: -90.51, length_m: 0.88, width_m: 1.17, yaw_deg: 30, height_m: 1.99}
+  - {type: cylinder, x_m: -48.93, y_m: 72.62, radius_m: 0.66, height_m: 0.3}
+  - {type: cylinder, x_m: 77.26, y_m: 21.66, radius_m: 0.73, height_m: 1.82}
+  - {type: box, x_m: 3.44, y_m: 7.09, length_m: 1.43, width_m: 0.78, yaw_deg: 45, height_m: 1.05}
+  - {type: box, x_m: -7.02, y_m: 54.19, length_m: 1.41, width_m: 0.6, yaw_deg: 30, height_m: 0.5}
+  - {type: cylinder, x_m: -54.3, y_m: 79.05, radius_m: 0.33, height_m: 1.13}
+  - {type: overhang, x_m: 21.41, y_m: -58.15, length_m: 0.41, width_m: 1.37, yaw_deg: 75, z_min_m: 0.47, height_m: 0.3}
+  - {type: cylinder, x_m: -32.94, y_m: 40.77, radius_m: 0.51, height_m: 1.31}
+  - {type: box, x_m: 2.54, y_m: 85.68, length_m: 1.48, width_m: 0.57, yaw_deg: 0, height_m: 1.05}
+  - {type: box, x_m: 93.93, y_m: 3.71, length_m: 1.01, width_m: 1.43, yaw_deg: 20, height_m: 1.75}
+  - {type: box, x_m: 17.21, y_m: -4.5, length_m: 0.97, width_m: 0.44, yaw_deg: 10, height_m: 0.51}
+  - {type: cylinder, x_m: -28.94, y_m: 0.27, radius_m: 0.56, height_m: 1.75}
+  - {type: box, x_m: 21.19, y_m: -15.28, length_m: 0.86, width_m: 0.47, yaw_deg: 20, height_m: 1.02}
+  - {type: box, x_m: 70.42, y_m: -55.55, length_m: 1.41, width_m: 0.95, yaw_deg: 10, height_m: 1.78}
+  - {type: cylinder, x_m: -95.34, y_m: -2.18, radius_m: 0.63, height_m: 1.63}
+  - {type: cylinder, x_m: 46.38, y_m: 67.53, radius_m: 0.45, height_m: 0.99}
+  - {type: cylinder, x_m: -90.78, y_m: 49.19, radius_m: 0.28, height_m: 1.08}
+  - {type: cylinder, x_m: 74.42, y_m: 80.4, radius_m: 0.38, height_m: 0.31}
+  - {type: box, x_m: -63.53, y_m: -60.8, length_m: 0.37, width_m: 1.34, yaw_deg: 30, height_m: 0.48}
+  - {type: box, x_m: -21.79, y_m: -22.69, length_m: 1.12, width_m: 0.61, yaw_deg: 75, height_m: 1.76}
+  - {type: cylinder, x_m: 34.01, y_m: 13.65, radius_m: 0.51, height_m: 1.78}
+  - {type: cylinder, x_m: -57.68, y_m: -36.28, radius_m: 0.74, height_m: 1.38}
+  - {type: cylinder, x_m: -28.61, y_m: 22.96, radius_m: 0.67, height_m: 1.35}
+  - {type: box, x_m: 5.92, y_m: -62.33, length_m: 0.36, width_m: 1.26, yaw_deg: 60, height_m: 0.94}
+  - {type: box, x_m: -62.0, y_m: -25.09, length_m: 1.36, width_m: 1.17, yaw_deg: 60, height_m: 0.94}
+  - {type: cylinder, x_m: -50.46, y_m: -27.37, radius_m: 0.62, height_m: 1.42}
+  - {type: hole, x_m: -48.79, y_m: 73.24, length_m: 0.67, width_m: 0.67, yaw_deg: 45, depth_m: 0.2}
+  - {type: box, x_m: -55.47, y_m: 87.49, length_m: 0.64, width_m: 1.48, yaw_deg: 30, height_m: 1.06}
+  - {type: cylinder, x_m: 35.86, y_m: 94.57, radius_m: 0.34, height_m: 0.61}
+  - {type: cylinder, x_m: 50.77, y_m: -2.09, radius_m: 0.55, height_m: 1.48}
+  - {type: hole, x_m: -87.21, y_m: -56.81, length_m: 0.85, width_m: 0.78, yaw_deg: 10, depth_m: 0.21}
+  - {type: box, x_m: 30.67, y_m: 79.55, length_m: 0.61, width_m: 0.99, yaw_deg: 30, height_m: 1.03}
+  - {type: overhang, x_m: 15.18, y_m: 48.76, length_m: 0.85, width_m: 1.39, yaw_deg: 60, z_min_m: 1.09, height_m: 0.1}
+  - {type: cylinder, x_m: -88.99, y_m: 67.89, radius_m: 0.34, height_m: 1.04}
+  - {type: box, x_m: 65.54, y_m: -90.75, length_m: 1.01, width_m: 1.45, yaw_deg: 45, height_m: 0.78}
+  - {type: cylinder, x_m: -89.11, y_m: 85.72, radius_m: 0.62, height_m: 0.99}
+  - {type: box, x_m: 4.35, y_m: -46.45, length_m: 1.27, width_m: 1.07, yaw_deg: 0, height_m: 1.98}
+  - {type: box, x_m: -73.13, y_m: 48.07, length_m: 0.36, width_m: 1.38, yaw_deg: 60, height_m: 0.78}
+  - {type: box, x_m: 47.35, y_m: -80.21, length_m: 0.37, width_m: 1.29, yaw_deg: 0, height_m: 0.8}
+  - {type: box, x_m: -11.76, y_m: -32.65, length_m: 0.59, width_m: 1.21, yaw_deg: 20, height_m: 1.31}
+  - {type: overhang, x_m: -30.89, y_m: 23.31, length_m: 1.2, width_m: 1.45, yaw_deg: 0, z_min_m: 1.48, height_m: 0.34}
+  - {type: cylinder, x_m: 86.21, y_m: 73.28, radius_m: 0.32, height_m: 1.2}
+  - {type: box, x_m: 26.55, y_m: -13.77, length_m: 0.51, width_m: 1.08, yaw_deg: 75, height_m: 1.23}
+  - {type: box, x_m: 81.36, y_m: -10.53, length_m: 0.53, width_m: 1.0, yaw_deg: 45, height_m: 0.65}
+  - {type: cylinder, x_m: 75.63, y_m: 52.79, radius_m: 0.34, height_m: 1.18}
+  - {type: box, x_m: 2.33, y_m: -9.06, length_m: 1.24, width_m: 1.22, yaw_deg: 75, height_m: 1.63}
+  - {type: cylinder, x_m: -7.94, y_m: -82.29, radius_m: 0.39, height_m: 1.5}
+  - {type: cylinder, x_m: -28.9, y_m: 21.98, radius_m: 0.41, height_m: 1.71}
+  - {type: box, x_m: -18.72, y_m: -62.78, length_m: 0.75, width_m: 1.47, yaw_deg: 0, height_m: 0.51}
+  - {type: cylinder, x_m: -47.44, y_m: -97.97, radius_m: 0.3, height_m: 1.31}
+  - {type: box, x_m: -54.46, y_m: 1.15, length_m: 1.18, width_m: 1.47, yaw_deg: 0, height_m: 1.33}
+  - {type: cylinder, x_m: -18.79, y_m: -49.27, radius_m: 0.62, height_m: 1.3}
+  - {type: box, x_m: 51.31, y_m: 57.23, length_m: 0.33, width_m: 1.0, yaw_deg: 30, height_m: 1.53}
+  - {type: box, x_m: 54.7, y_m: 80.67, length_m: 1.13, width_m: 1.29, yaw_deg: 75, height_m: 0.83}
+  - {type: cylinder, x_m: -48.91, y_m: 6.68, radius_m: 0.72, height_m: 1.9}
+  - {type: cylinder, x_m: -46.14, y_m: 57.18, radius_m: 0.28, height_m: 0.3}
+  - {type: cylinder, x_m: 74.84, y_m: 95.99, radius_m: 0.46, height_m: 1.82}
+  - {type: box, x_m: 77.09, y_m: -55.81, length_m: 1.16, width_m: 0.63, yaw_deg: 45, height_m: 1.25}
+  - {type: box, x_m: -60.31, y_m: -85.34, length_m: 0.44, width_m: 0.58, yaw_deg: 0, height_m: 1.73}
+  - {type: box, x_m: 23.32, y_m: -6.94, length_m: 0.78, width_m: 0.44, yaw_deg: 30, height_m: 0.59}
+  - {type: box, x_m: 17.0, y_m: 68.73, length_m: 0.73, width_m: 0.93, yaw_deg: 60, height_m: 1.26}
+  - {type: cylinder, x_m: -55.01, y_m: 82.38, radius_m: 0.38, height_m: 1.61}
+  - {type: box, x_m: 46.65, y_m: 19.99, length_m: 1.13, width_m: 0.48, yaw_deg: 60, height_m: 0.55}
+  - {type: box, x_m: 59.15, y_m: 62.71, length_m: 0.74, width_m: 0.6, yaw_deg: 0, height_m: 1.69}
+  - {type: cylinder, x_m: 12.4, y_m: 69.26, radius_m: 0.17, height_m: 0.41}
+  - {type: box, x_m: -16.8, y_m: 84.94, length_m: 0.46, width_m: 1.4, yaw_deg: 0, height_m: 0.88}
+  - {type: cylinder, x_m: -6.01, y_m: 61.32, radius_m: 0.45, height_m: 1.08}
+  - {type: box, x_m: 20.59, y_m: -6.38, length_m: 1.0, width_m: 1.18, yaw_deg: 45, height_m: 1.86}
+  - {type: cylinder, x_m: -34.98, y_m: 32.24, radius_m: 0.21, height_m: 0.86}
+  - {type: cylinder, x_m: -59.24, y_m: -44.99, radius_m: 0.38, height_m: 0.57}
+  - {type: box, x_m: 14.54, y_m: 80.75, length_m: 0.33, width_m: 0.81, yaw_deg: 30, height_m: 0.5}
+  - {type: cylinder, x_m: 56.85, y_m: 5.83, radius_m: 0.46, height_m: 0.42}
+  - {type: cylinder, x_m: 8.61, y_m: -82.11, radius_m: 0.24, height_m: 1.64}
+  - {type: box, x_m: 58.86, y_m: 47.46, length_m: 0.67, width_m: 0.54, yaw_deg: 20, height_m: 1.34}
+  - {type: cylinder, x_m: 15.57, y_m: 96.84, radius_m: 0.36, height_m: 1.93}
+  - {type: box, x_m: 81.91, y_m: 44.5, length_m: 1.12, width_m: 1.29, yaw_deg: 10, height_m: 1.4}
+  - {type: hole, x_m: 72.77, y_m: -85.67, length_m: 0.66, width_m: 0.74, yaw_deg: 20, depth_m: 0.23}
+  - {type: cylinder, x_m: -7.32, y_m: 95.45, radius_m: 0.21, height_m: 1.81}
+  - {type: cylinder, x_m: -12.22, y_m: -58.33, radius_m: 0.21, height_m: 1.26}
+  - {type: cylinder, x_m: -78.04, y_m: 58.84, radius_m: 0.73, height_m: 1.15}
+  - {type: cylinder, x_m: 8.69, y_m: 69.91, radius_m: 0.41, height_m: 1.28}
+  - {type: box, x_m: 21.98, y_m: 75.02, length_m: 0.8, width_m: 0.72, yaw_deg: 10, height_m: 1.76}
+  - {type: box, x_m: -96.63, y_m: 62.48, length_m: 0.63, width_m: 1.37, yaw_deg: 60, height_m: 0.7}
+  - {type: hole, x_m: 86.81, y_m: -55.36, length_m: 1.29, width_m: 0.42, yaw_deg: 60, depth_m: 0.74}
+  - {type: cylinder, x_m: 58.23, y_m: -12.71, radius_m: 0.5, height_m: 1.49}
+  - {type: hole, x_m: 66.52, y_m: -70.19, length_m: 1.35, width_m: 1.1, yaw_deg: 30, depth_m: 0.86}
+  - {type: cylinder, x_m: 59.54, y_m: -97.76, radius_m: 0.65, height_m: 0.61}
+  - {type: box, x_m: 64.59, y_m: 73.72, length_m: 1.17, width_m: 0.92, yaw_deg: 0, height_m: 1.42}
+  - {type: cylinder, x_m: 9.94, y_m: 53.69, radius_m: 0.61, height_m: 1.09}
+  - {type: overhang, x_m: 77.26, y_m: -92.14, length_m: 0.39, width_m: 0.82, yaw_deg: 60, z_min_m: 0.51, height_m: 0.11}
+  - {type: box, x_m: -24.02, y_m: 18.56, length_m: 1.46, width_m: 0.82, yaw_deg: 30, height_m: 0.48}
+  - {type: box, x_m: -38.35, y_m: 7.15, length_m: 1.29, width_m: 0.98, yaw_deg: 60, height_m: 1.43}
+  - {type: cylinder, x_m: 26.73, y_m: 67.72, radius_m: 0.18, height_m: 0.48}
+  - {type: cylinder, x_m: 16.98, y_m: 96.42, radius_m: 0.2, height_m: 1.47}
+  - {type: box, x_m: 26.29, y_m: 51.8, length_m: 0.38, width_m: 0.37, yaw_deg: 30, height_m: 0.71}
+  - {type: box, x_m: 98.75, y_m: 66.72, length_m: 0.49, width_m: 0.86, yaw_deg: 30, height_m: 1.4}
+  - {type: cylinder, x_m: 66.42, y_m: 27.86, radius_m: 0.28, height_m: 1.39}
+  - {type: hole, x_m: -38.71, y_m: 36.22, length_m: 0.77, width_m: 0.86, yaw_deg: 0, depth_m: 0.62}
+  - {type: box, x_m: 51.65, y_m: -67.08, length_m: 0.35, width_m: 0.44, yaw_deg: 60, height_m: 1.29}
+  - {type: box, x_m: -0.49, y_m: -79.64, length_m: 1.41, width_m: 0.48, yaw_deg: 0, height_m: 0.91}
+  - {type: hole, x_m: -65.58, y_m: 34.07, length_m: 0.92, width_m: 0.35, yaw_deg: 45, depth_m: 0.85}
+  - {type: cylinder, x_m: -46.64, y_m: -81.43, radius_m: 0.61, height_m: 1.97}
+  - {type: box, x_m: -30.93, y_m: -18.44, length_m: 1.2, width_m: 0.98, yaw_deg: 0, height_m: 1.72}
+  - {type: box, x_m: -29.57, y_m: -35.65, length_m: 1.24, width_m: 0.35, yaw_deg: 60, height_m: 0.43}
+  - {type: cylinder, x_m: 65.89, y_m: 93.29, radius_m: 0.27, height_m: 1.61}
+  - {type: box, x_m: -58.79, y_m: -22.19, length_m: 0.72, width_m: 1.28, yaw_deg: 45, height_m: 1.92}
+  - {type: cylinder, x_m: 97.3, y_m: -28.69, radius_m: 0.39, height_m: 1.62}
+  - {type: box, x_m: 29.98, y_m: -1.14, length_m: 0.44, width_m: 0.64, yaw_deg: 75, height_m: 1.28}
+  - {type: cylinder, x_m: -35.96, y_m: 69.46, radius_m: 0.59, height_m: 0.59}
+  - {type: box, x_m: -13.46, y_m: 41.33, length_m: 0.56, width_m: 0.85, yaw_deg: 10, height_m: 0.68}
+  - {type: cylinder, x_m: 72.38, y_m: 46.44, radius_m: 0.55, height_m: 0.59}
+  - {type: hole, x_m: 0.52, y_m: -21.78, length_m: 1.5, width_m: 0.57, yaw_deg: 10, depth_m: 0.29}
+  - {type: cylinder, x_m: 7.38, y_m: 85.91, radius_m: 0.73, height_m: 1.08}
+  - {type: box, x_m: 89.8, y_m: -31.95, length_m: 0.31, width_m: 0.99, yaw_deg: 30, height_m: 1.38}
+  - {type: box, x_m: 59.69, y_m: 23.16, length_m: 0.94, width_m: 0.98, yaw_deg: 30, height_m: 0.39}
+  - {type: box, x_m: -93.39, y_m: 43.0, length_m: 1.28, width_m: 1.35, yaw_deg: 45, height_m: 0.34}
+  - {type: box, x_m: 91.19, y_m: -69.4, length_m: 1.38, width_m: 1.15, yaw_deg: 75, height_m: 1.91}
+  - {type: cylinder, x_m: -47.03, y_m: 85.5, radius_m: 0.56, height_m: 0.38}
+  - {type: box, x_m: -43.41, y_m: -44.6, length_m: 0.46, width_m: 1.21, yaw_deg: 45, height_m: 1.38}
+  - {type: hole, x_m: -8.81, y_m: -5.88, length_m: 1.17, width_m: 1.47, yaw_deg: 20, depth_m: 0.36}
+  - {type: cylinder, x_m: -55.43, y_m: -81.63, radius_m: 0.61, height_m: 1.06}
+  - {type: cylinder, x_m: -91.51, y_m: -51.52, radius_m: 0.23, height_m: 1.22}
+  - {type: hole, x_m: -14.44, y_m: -21.85, length_m: 1.41, width_m: 0.72, yaw_deg: 20, depth_m: 0.83}
+  - {type: cylinder, x_m: -61.92, y_m: 11.95, radius_m: 0.62, height_m: 1.94}
+  - {type: box, x_m: 70.81, y_m: 47.83, length_m: 1.34, width_m: 1.23, yaw_deg: 20, height_m: 0.52}
+  - {type: box, x_m: 80.37, y_m: 7.42, length_m: 0.74, width_m: 1.38, yaw_deg: 45, height_m: 1.3}
+  - {type: box, x_m: 20.39, y_m: 91.96, length_m: 1.06, width_m: 1.12, yaw_deg: 10, height_m: 0.9}
+  - {type: cylinder, x_m: -2.66, y_m: 8.21, radius_m: 0.46, height_m: 1.93}
+  - {type: hole, x_m: 59.36, y_m: 84.8, length_m: 0.53, width_m: 0.85, yaw_deg: 0, depth_m: 0.84}
+  - {type: cylinder, x_m: 15.98, y_m: 22.99, radius_m: 0.55, height_m: 1.38}
+  - {type: cylinder, x_m: -69.63, y_m: 52.0, radius_m: 0.55, height_m: 1.57}
+  - {type: hole, x_m: -68.86, y_m: -59.49, length_m: 0.55, width_m: 0.8, yaw_deg: 30, depth_m: 0.23}
+  - {type: cylinder, x_m: 72.98, y_m: 37.71, radius_m: 0.43, height_m: 0.3}
+  - {type: box, x_m: 46.84, y_m: 75.87, length_m: 0.34, width_m: 0.65, yaw_deg: 45, height_m: 0.46}
+  - {type: overhang, x_m: 0.56, y_m: -37.48, length_m: 0.42, width_m: 0.79, yaw_deg: 75, z_min_m: 0.51, height_m: 0.28}
+  - {type: cylinder, x_m: -20.99, y_m: -42.36, radius_m: 0.66, height_m: 0.64}
+  - {type: cylinder, x_m: 7.96, y_m: 75.89, radius_m: 0.53, height_m: 0.89}
+  - {type: box, x_m: -92.81, y_m: -84.4, length_m: 0.57, width_m: 0.87, yaw_deg: 10, height_m: 1.58}
+  - {type: box, x_m: -83.91, y_m: 28.24, length_m: 1.33, width_m: 0.78, yaw_deg: 0, height_m: 1.25}
+  - {type: box, x_m: 94.98, y_m: -66.42, length_m: 0.72, width_m: 1.2, yaw_deg: 60, height_m: 1.86}
+  - {type: overhang, x_m: -4.71, y_m: 35.1, length_m: 1.29, width_m: 0.78, yaw_deg: 10, z_min_m: 1.14, height_m: 0.46}
+  - {type: box, x_m: -5.86, y_m: 66.75, length_m: 0.62, width_m: 1.15, yaw_deg: 75, height_m: 0.85}
+  - {type: cylinder, x_m: -1.2, y_m: 55.97, radius_m: 0.24, height_m: 1.28}
+  - {type: box, x_m: -59.15, y_m: 85.45, length_m: 1.2, width_m: 0.91, yaw_deg: 60, height_m: 1.15}
+  - {type: cylinder, x_m: 77.63, y_m: 62.46, radius_m: 0.32, height_m: 0.74}
+  - {type: box, x_m: -95.36, y_m: -49.73, length_m: 1.44, width_m: 0.35, yaw_deg: 75, height_m: 1.91}
+  - {type: overhang, x_m: 74.15, y_m: 67.02, length_m: 0.31, width_m: 1.33, yaw_deg: 60, z_min_m: 0.51, height_m: 0.14}
+  - {type: box, x_m: 50.03, y_m: 69.7, length_m: 0.83, width_m: 0.66, yaw_deg: 20, height_m: 1.81}
+  - {type: hole, x_m: -71.38, y_m: 28.19, length_m: 1.45, width_m: 0.82, yaw_deg: 60, depth_m: 0.41}
+  - {type: hole, x_m: 98.34, y_m: -37.31, length_m: 0.32, width_m: 0.75, yaw_deg: 0, depth_m: 0.54}
+  - {type: box, x_m: -41.45, y_m: -71.25, length_m: 0.5, width_m: 0.59, yaw_deg: 30, height_m: 1.39}
+  - {type: box, x_m: -81.49, y_m: -58.31, length_m: 0.79, width_m: 0.45, yaw_deg: 20, height_m: 1.99}
+  - {type: cylinder, x_m: 68.56, y_m: -2.53, radius_m: 0.6, height_m: 1.39}
+  - {type: box, x_m: -68.42, y_m: -86.06, length_m: 0.48, width_m: 0.34, yaw_deg: 20, height_m: 1.4}
+  - {type: box, x_m: -48.54, y_m: -94.63, length_m: 1.24, width_m: 0.45, yaw_deg: 10, height_m: 1.53}
+  - {type: cylinder, x_m: -96.96, y_m: -11.25, radius_m: 0.3, height_m: 1.27}
+  - {type: box, x_m: 82.52, y_m: 4.79, length_m: 1.08, width_m: 0.46, yaw_deg: 60, height_m: 0.98}
+  - {type: box, x_m: -77.71, y_m: 70.18, length_m: 1.3, width_m: 0.46, yaw_deg: 75, height_m: 1.52}
+  - {type: box, x_m: 57.27, y_m: -11.96, length_m: 0.45, width_m: 1.28, yaw_deg: 30, height_m: 0.91}
+  - {type: box, x_m: -36.13, y_m: 92.01, length_m: 1.1, width_m: 0.43, yaw_deg: 60, height_m: 1.6}
+  - {type: cylinder, x_m: -66.94, y_m: -94.97, radius_m: 0.44, height_m: 1.04}
+  - {type: box, x_m: -52.68, y_m: 70.94, length_m: 1.49, width_m: 1.33, yaw_deg: 75, height_m: 0.34}
+  - {type: hole, x_m: 74.53, y_m: 64.75, length_m: 0.75, width_m: 0.74, yaw_deg: 30, depth_m: 0.25}
+  - {type: box, x_m: 45.39, y_m: -92.68, length_m: 0.67, width_m: 1.29, yaw_deg: 75, height_m: 0.34}
+  - {type: box, x_m: -73.28, y_m: -60.92, length_m: 0.84, width_m: 1.19, yaw_deg: 30, height_m: 0.59}
+  - {type: cylinder, x_m: 87.75, y_m: 89.29, radius_m: 0.55, height_m: 1.76}
+  - {type: cylinder, x_m: -57.35, y_m: 70.38, radius_m: 0.72, height_m: 1.24}
+  - {type: cylinder, x_m: -72.71, y_m: 33.52, radius_m: 0.61, height_m: 1.1}
+  - {type: overhang, x_m: -98.82, y_m: -70.94, length_m: 0.95, width_m: 0.95, yaw_deg: 20, z_min_m: 0.58, height_m: 0.38}
+  - {type: box, x_m: -87.3, y_m: -59.94, length_m: 0.46, width_m: 1.46, yaw_deg: 30, height_m: 1.03}
+  - {type: hole, x_m: -65.97, y_m: -0.44, length_m: 1.45, width_m: 0.98, yaw_deg: 75, depth_m: 0.82}
+  - {type: overhang, x_m: -39.73, y_m: -56.2, length_m: 0.33, width_m: 0.84, yaw_deg: 75, z_min_m: 1.01, height_m: 0.3}
+  - {type: overhang, x_m: -38.28, y_m: -64.12, length_m: 0.77, width_m: 0.53, yaw_deg: 30, z_min_m: 1.19, height_m: 0.25}
+  - {type: box, x_m: -19.32, y_m: 97.82, length_m: 1.33, width_m: 0.63, yaw_deg: 75, height_m: 1.93}
+  - {type: box, x_m: 14.24, y_m: 1.17, length_m: 0.7, width_m: 1.26, yaw_deg: 45, height_m: 1.79}
+  - {type: box, x_m: 19.53, y_m: -97.66, length_m: 1.28, width_m: 0.98, yaw_deg: 0, height_m: 1.95}
+  - {type: cylinder, x_m: -19.49, y_m: 86.32, radius_m: 0.38, height_m: 0.78}
+  - {type: cylinder, x_m: 1.3, y_m: 36.07, radius_m: 0.67, height_m: 1.58}
+  - {type: box, x_m: -90.63, y_m: -81.32, length_m: 1.14, width_m: 0.84, yaw_deg: 30, height_m: 0.77}
+  - {type: hole, x_m: -60.59, y_m: -50.28, length_m: 0.72, width_m: 1.33, yaw_deg: 45, depth_m: 0.71}
+  - {type: box, x_m: -52.4, y_m: 77.18, length_m: 1.42, width_m: 0.82, yaw_deg: 60, height_m: 0.34}
+  - {type: hole, x_m: -83.67, y_m: -66.6, length_m: 0.77, width_m: 1.14, yaw_deg: 20, depth_m: 0.16}
+  - {type: box, x_m: -28.63, y_m: 24.63, length_m: 1.39, width_m: 0.4, yaw_deg: 20, height_m: 0.99}
+  - {type: cylinder, x_m: 81.5, y_m: -65.59, radius_m: 0.24, height_m: 0.81}
+  - {type: cylinder, x_m: 89.49, y_m: -74.27, radius_m: 0.69, height_m: 0.73}
+  - {type: box, x_m: 52.59, y_m: -86.12, length_m: 1.13, width_m: 0.38, yaw_deg: 0, height_m: 1.86}
+  - {type: box, x_m: -50.16, y_m: 65.92, length_m: 0.41, width_m: 1.38, yaw_deg: 30, height_m: 0.94}
+  - {type: overhang, x_m: 54.34, y_m: -29.11, length_m: 1.37, width_m: 0.31, yaw_deg: 30, z_min_m: 1.33, height_m: 0.47}
+  - {type: box, x_m: -77.31, y_m: 52.25, length_m: 1.41, width_m: 0.65, yaw_deg: 10, height_m: 1.39}
+  - {type: box, x_m: -35.97, y_m: -35.17, length_m: 1.0, width_m: 1.3, yaw_deg: 60, height_m: 0.78}
+  - {type: hole, x_m: 31.14, y_m: 98.65, length_m: 0.65, width_m: 1.22, yaw_deg: 75, depth_m: 0.93}
+  - {type: cylinder, x_m: -63.02, y_m: 81.99, radius_m: 0.2, height_m: 1.21}
+  - {type: box, x_m: 11.39, y_m: 22.44, length_m: 0.91, width_m: 0.54, yaw_deg: 30, height_m: 1.46}
+  - {type: box, x_m: 56.52, y_m: 52.29, length_m: 1.34, width_m: 0.99, yaw_deg: 0, height_m: 1.36}
+  - {type: box, x_m: 38.02, y_m: 55.25, length_m: 1.39, width_m: 1.15, yaw_deg: 20, height_m: 0.49}
+  - {type: box, x_m: -55.91, y_m: 81.14, length_m: 0.97, width_m: 0.47, yaw_deg: 20, height_m: 1.96}
+  - {type: box, x_m: -86.13, y_m: 47.73, length_m: 0.57, width_m: 1.48, yaw_deg: 75, height_m: 0.77}
+  - {type: cylinder, x_m: -57.23, y_m: 5.98, radius_m: 0.61, height_m: 1.89}
+  - {type: hole, x_m: -89.13, y_m: -36.5, length_m: 1.39, width_m: 1.1, yaw_deg: 60, depth_m: 0.5}
+  - {type: box, x_m: -67.31, y_m: -54.03, length_m: 1.03, width_m: 1.18, yaw_deg: 30, height_m: 0.91}
+  - {type: cylinder, x_m: 36.7, y_m: -0.32, radius_m: 0.74, height_m: 1.5}
+  - {type: cylinder, x_m: -67.15, y_m: -29.3, radius_m: 0.41, height_m: 0.89}
+  - {type: box, x_m: 51.85, y_m: -27.28, length_m: 0.38, width_m: 1.36, yaw_deg: 10, height_m: 1.23}
+  - {type: box, x_m: -9.95, y_m: 30.16, length_m: 0.65, width_m: 0.71, yaw_deg: 30, height_m: 0.46}
+  - {type: cylinder, x_m: -24.6, y_m: 40.01, radius_m: 0.23, height_m: 1.14}
+  - {type: cylinder, x_m: 82.99, y_m: -28.29, radius_m: 0.2, height_m: 1.74}
+  - {type: hole, x_m: -68.26, y_m: 69.33, length_m: 0.87, width_m: 1.06, yaw_deg: 75, depth_m: 0.39}
+  - {type: box, x_m: 92.85, y_m: -9.37, length_m: 0.63, width_m: 0.75, yaw_deg: 10, height_m: 0.52}
+  - {type: cylinder, x_m: 31.47, y_m: 25.12, radius_m: 0.55, height_m: 1.5}
+  - {type: cylinder, x_m: -22.44, y_m: -69.7, radius_m: 0.71, height_m: 0.3}
+  - {type: hole, x_m: 85.2, y_m: 26.76, length_m: 1.2, width_m: 1.22, yaw_deg: 10, depth_m: 0.36}
+  - {type: box, x_m: 14.22, y_m: -87.68, length_m: 0.79, width_m: 0.47, yaw_deg: 60, height_m: 0.64}
+  - {type: box, x_m: -24.84, y_m: -54.52, length_m: 1.29, width_m: 0.43, yaw_deg: 45, height_m: 1.77}
+  - {type: box, x_m: -28.96, y_m: -2.06, length_m: 1.13, width_m: 0.86, yaw_deg: 0, height_m: 0.94}
+  - {type: hole, x_m: 89.53, y_m: -15.34, length_m: 0.79, width_m: 0.69, yaw_deg: 10, depth_m: 0.26}
+  - {type: cylinder, x_m: 37.47, y_m: 66.85, radius_m: 0.35, height_m: 1.39}
+  - {type: cylinder, x_m: 71.82, y_m: -21.73, radius_m: 0.73, height_m: 1.25}
+  - {type: cylinder, x_m: -91.92, y_m: 39.07, radius_m: 0.21, height_m: 0.59}
+  - {type: cylinder, x_m: -30.43, y_m: 6.11, radius_m: 0.27, height_m: 1.55}
+  - {type: hole, x_m: 19.61, y_m: -94.21, length_m: 0.63, width_m: 0.97, yaw_deg: 75, depth_m: 0.62}
+  - {type: cylinder, x_m: 40.52, y_m: 51.29, radius_m: 0.3, height_m: 1.09}
+  - {type: cylinder, x_m: 83.1, y_m: 65.19, radius_m: 0.58, height_m: 1.72}
+  - {type: box, x_m: -97.17, y_m: -19.41, length_m: 1.42, width_m: 1.01, yaw_deg: 60, height_m: 1.01}
+  - {type: box, x_m: 88.47, y_m: -92.2, length_m: 1.18, width_m: 0.34, yaw_deg: 10, height_m: 1.18}
+  - {type: overhang, x_m: -43.49, y_m: -72.11, length_m: 0.73, width_m: 1.33, yaw_deg: 20, z_min_m: 1.37, height_m: 0.14}
+  - {type: overhang, x_m: -18.9, y_m: 82.39, length_m: 0.71, width_m: 0.73, yaw_deg: 45, z_min_m: 0.87, height_m: 0.15}
+  - {type: box, x_m: 53.6, y_m: 90.72, length_m: 1.06, width_m: 1.43, yaw_deg: 45, height_m: 1.58}
+  - {type: cylinder, x_m: 25.84, y_m: 97.78, radius_m: 0.25, height_m: 0.96}
+  - {type: cylinder, x_m: -14.57, y_m: -57.45, radius_m: 0.28, height_m: 0.6}
+  - {type: box, x_m: -73.98, y_m: -66.98, length_m: 0.86, width_m: 1.46, yaw_deg: 45, height_m: 1.25}
+  - {type: hole, x_m: -53.97, y_m: 30.33, length_m: 0.37, width_m: 1.25, yaw_deg: 60, depth_m: 0.15}
+  - {type: box, x_m: 75.34, y_m: 41.22, length_m: 0.87, width_m: 1.23, yaw_deg: 20, height_m: 1.44}
+  - {type: cylinder, x_m: -93.19, y_m: -40.82, radius_m: 0.41, height_m: 1.71}
+  - {type: box, x_m: -9.69, y_m: -51.7, length_m: 0.66, width_m: 0.99, yaw_deg: 10, height_m: 0.91}
+  - {type: box, x_m: -5.28, y_m: 71.37, length_m: 1.47, width_m: 0.8, yaw_deg: 30, height_m: 0.99}
+  - {type: cylinder, x_m: 75.95, y_m: -32.05, radius_m: 0.26, height_m: 1.48}
+  - {type: cylinder, x_m: -5.49, y_m: 72.61, radius_m: 0.52, height_m: 1.28}
+  - {type: box, x_m: -18.81, y_m: -98.76, length_m: 0.92, width_m: 0.8, yaw_deg: 30, height_m: 0.83}
+  - {type: box, x_m: 95.43, y_m: -4.65, length_m: 1.35, width_m: 1.4, yaw_deg: 30, height_m: 0.75}
+  - {type: hole, x_m: 29.54, y_m: -96.86, length_m: 0.95, width_m: 1.24, yaw_deg: 20, depth_m: 0.91}
+  - {type: box, x_m: -70.59, y_m: 90.1, length_m: 1.07, width_m: 0.77, yaw_deg: 20, height_m: 0.78}
+  - {type: box, x_m: 97.66, y_m: -62.2, length_m: 0.33, width_m: 1.35, yaw_deg: 45, height_m: 1.22}
+  - {type: box, x_m: 86.58, y_m: -98.77, length_m: 1.22, width_m: 0.83, yaw_deg: 30, height_m: 0.39}
+  - {type: box, x_m: 97.29, y_m: 41.37, length_m: 0.98, width_m: 1.07, yaw_deg: 45, height_m: 1.2}
+  - {type: box, x_m: 51.55, y_m: -68.5, length_m: 0.91, width_m: 1.27, yaw_deg: 0, height_m: 0.65}
+  - {type: box, x_m: 8.1, y_m: -55.03, length_m: 0.79, width_m: 0.53, yaw_deg: 10, height_m: 1.32}
+  - {type: box, x_m: 17.04, y_m: -9.51, length_m: 1.24, width_m: 0.37, yaw_deg: 75, height_m: 1.95}
+  - {type: box, x_m: -10.93, y_m: -85.94, length_m: 1.16, width_m: 0.85, yaw_deg: 0, height_m: 0.76}
+  - {type: box, x_m: -47.68, y_m: -58.5, length_m: 1.06, width_m: 1.24, yaw_deg: 20, height_m: 1.45}
+  - {type: cylinder, x_m: 55.81, y_m: -69.58, radius_m: 0.18, height_m: 0.7}
+  - {type: cylinder, x_m: -34.57, y_m: -69.58, radius_m: 0.23, height_m: 1.66}
+  - {type: cylinder, x_m: -37.4, y_m: 85.97, radius_m: 0.46, height_m: 1.9}
+  - {type: box, x_m: 34.61, y_m: 2.95, length_m: 0.85, width_m: 0.79, yaw_deg: 60, height_m: 0.87}
+  - {type: hole, x_m: 45.8, y_m: -14.94, length_m: 1.12, width_m: 0.54, yaw_deg: 20, depth_m: 0.89}
+  - {type: cylinder, x_m: -12.71, y_m: 64.18, radius_m: 0.57, height_m: 0.58}
+  - {type: cylinder, x_m: -46.66, y_m: 11.76, radius_m: 0.36, height_m: 0.97}
+  - {type: box, x_m: 8.26, y_m: -50.55, length_m: 1.0, width_m: 0.7, yaw_deg: 0, height_m: 1.95}
+  - {type: box, x_m: 43.25, y_m: 67.92, length_m: 0.42, width_m: 0.62, yaw_deg: 10, height_m: 1.59}
+  - {type: cylinder, x_m: -13.27, y_m: 87.14, radius_m: 0.55, height_m: 1.67}
+  - {type: hole, x_m: -77.5, y_m: -54.27, length_m: 0.95, width_m: 0.48, yaw_deg: 0, depth_m: 0.18}
+  - {type: box, x_m: 86.49, y_m: 34.68, length_m: 1.39, width_m: 1.35, yaw_deg: 45, height_m: 0.75}
+  - {type: box, x_m: -43.68, y_m: 43.71, length_m: 1.42, width_m: 1.39, yaw_deg: 10, height_m: 0.93}
+  - {type: box, x_m: 59.37, y_m: 13.15, length_m: 0.81, width_m: 0.84, yaw_deg: 60, height_m: 0.97}
+  - {type: hole, x_m: -59.93, y_m: -78.09, length_m: 0.67, width_m: 1.27, yaw_deg: 30, depth_m: 0.45}
+  - {type: box, x_m: -18.63, y_m: -13.14, length_m: 0.85, width_m: 0.57, yaw_deg: 30, height_m: 2.0}
+  - {type: box, x_m: -33.82, y_m: -53.15, length_m: 1.22, width_m: 0.53, yaw_deg: 45, height_m: 0.56}
+  - {type: box, x_m: 66.06, y_m: 25.92, length_m: 1.42, width_m: 0.77, yaw_deg: 0, height_m: 0.85}
+  - {type: box, x_m: 90.7, y_m: -6.67, length_m: 0.83, width_m: 1.49, yaw_deg: 10, height_m: 0.68}
+  - {type: overhang, x_m: 51.87, y_m: 53.37, length_m: 1.42, width_m: 0.9, yaw_deg: 30, z_min_m: 0.5, height_m: 0.24}
+  - {type: hole, x_m: 90.85, y_m: -17.98, length_m: 0.42, width_m: 1.42, yaw_deg: 10, depth_m: 0.19}
+  - {type: cylinder, x_m: -24.36, y_m: -82.83, radius_m: 0.64, height_m: 0.74}
+  - {type: box, x_m: 53.47, y_m: -88.41, length_m: 0.85, width_m: 1.24, yaw_deg: 60, height_m: 1.43}
+  - {type: cylinder, x_m: -68.73, y_m: -65.49, radius_m: 0.3, height_m: 1.26}
+  - {type: cylinder, x_m: -19.23, y_m: -75.29, radius_m: 0.64, height_m: 0.52}
+  - {type: cylinder, x_m: 1.65, y_m: 73.55, radius_m: 0.58, height_m: 1.55}
+  - {type: cylinder, x_m: -93.55, y_m: 28.05, radius_m: 0.43, height_m: 1.39}
+  - {type: box, x_m: 70.81, y_m: 77.68, length_m: 1.12, width_m: 0.37, yaw_deg: 0, height_m: 0.63}
+  - {type: box, x_m: -25.13, y_m: 6.68, length_m: 0.54, width_m: 0.64, yaw_deg: 60, height_m: 1.72}
+  - {type: cylinder, x_m: 27.63, y_m: -38.79, radius_m: 0.27, height_m: 0.84}
+  - {type: box, x_m: -3.49, y_m: -96.6, length_m: 0.76, width_m: 0.9, yaw_deg: 60, height_m: 1.2}
+  - {type: cylinder, x_m: -30.0, y_m: 81.09, radius_m: 0.59, height_m: 1.6}
+  - {type: cylinder, x_m: 53.28, y_m: 10.28, radius_m: 0.2, height_m: 0.5}
+  - {type: cylinder, x_m: 76.26, y_m: 0.26, radius_m: 0.34, height_m: 1.77}
+  - {type: box, x_m: 37.58, y_m: -97.85, length_m: 0.31, width_m: 0.35, yaw_deg: 75, height_m: 0.44}
+  - {type: cylinder, x_m: -87.61, y_m: 3.65, radius_m: 0.56, height_m: 1.48}
+  - {type: box, x_m: -83.98, y_m: -75.23, length_m: 0.5, width_m: 0.78, yaw_deg: 20, height_m: 1.36}
+  - {type: box, x_m: -37.25, y_m: 45.18, length_m: 1.19, width_m: 0.67, yaw_deg: 60, height_m: 1.77}
+  - {type: box, x_m: -27.09, y_m: -8.98, length_m: 1.42, width_m: 0.74, yaw_deg: 30, height_m: 0.6}
+  - {type: box, x_m: 4.79, y_m: -95.32, length_m: 1.25, width_m: 1.01, yaw_deg: 10, height_m: 1.54}
+  - {type: cylinder, x_m: -65.38, y_m: -53.46, radius_m: 0.41, height_m: 0.81}
+  - {type: box, x_m: -29.57, y_m: 54.57, length_m: 0.87, width_m: 1.36, yaw_deg: 60, height_m: 0.66}
+  - {type: box, x_m: 22.49, y_m: 83.1, length_m: 1.21, width_m: 0.99, yaw_deg: 20, height_m: 0.61}
+  - {type: cylinder, x_m: -24.55, y_m: 68.72, radius_m: 0.68, height_m: 0.88}
+  - {type: box, x_m: -85.09, y_m: -90.22, length_m: 1.49, width_m: 1.22, yaw_deg: 0, height_m: 0.37}
+  - {type: box, x_m: -70.59, y_m: -77.34, length_m: 0.68, width_m: 1.42, yaw_deg: 30, height_m: 0.87}
+  - {type: cylinder, x_m: -26.33, y_m: 15.29, radius_m: 0.46, height_m: 1.66}
+  - {type: box, x_m: -17.17, y_m: 6.54, length_m: 1.32, width_m: 0.86, yaw_deg: 45, height_m: 0.4}
+  - {type: box, x_m: -4.17, y_m: -54.45, length_m: 0.67, width_m: 0.84, yaw_deg: 10, height_m: 1.42}
+  - {type: cylinder, x_m: 18.49, y_m: 90.91, radius_m: 0.73, height_m: 1.17}
+  - {type: box, x_m: -32.12, y_m: 2.98, length_m: 0.37, width_m: 0.8, yaw_deg: 60, height_m: 1.47}
+  - {type: box, x_m: -0.97, y_m: 46.01, length_m: 1.26, width_m: 0.45, yaw_deg: 75, height_m: 1.53}
+  - {type: cylinder, x_m: -15.4, y_m: 55.0, radius_m: 0.59, height_m: 1.66}
+  - {type: cylinder, x_m: -98.57, y_m: 75.87, radius_m: 0.49, height_m: 1.08}
+  - {type: overhang, x_m: -98.17, y_m: -46.24, length_m: 1.17, width_m: 1.43, yaw_deg: 30, z_min_m: 1.42, height_m: 0.25}
+  - {type: cylinder, x_m: 61.71, y_m: 50.84, radius_m: 0.67, height_m: 0.63}
+  - {type: cylinder, x_m: -56.81, y_m: 45.82, radius_m: 0.52, height_m: 0.43}
+  - {type: box, x_m: 51.83, y_m: -75.98, length_m: 0.91, width_m: 0.8, yaw_deg: 10, height_m: 0.84}
+  - {type: box, x_m: -30.92, y_m: 92.75, length_m: 0.72, width_m: 1.33, yaw_deg: 45, height_m: 1.54}
+  - {type: box, x_m: -34.82, y_m: 61.42, length_m: 1.02, width_m: 1.37, yaw_deg: 20, height_m: 1.49}
+  - {type: cylinder, x_m: 31.06, y_m: -98.8, radius_m: 0.38, height_m: 0.69}
+  - {type: box, x_m: -30.0, y_m: -80.3, length_m: 0.58, width_m: 1.26, yaw_deg: 45, height_m: 0.88}
+  - {type: cylinder, x_m: -18.96, y_m: -70.99, radius_m: 0.71, height_m: 0.46}
+  - {type: box, x_m: 3.36, y_m: -75.78, length_m: 1.04, width_m: 0.31, yaw_deg: 45, height_m: 1.35}
+  - {type: box, x_m: 50.89, y_m: -59.54, length_m: 0.78, width_m: 1.45, yaw_deg: 10, height_m: 1.36}
+  - {type: box, x_m: 87.82, y_m: -57.64, length_m: 0.7, width_m: 1.13, yaw_deg: 45, height_m: 0.41}
+  - {type: box, x_m: 47.61, y_m: -24.36, length_m: 0.83, width_m: 1.2, yaw_deg: 30, height_m: 1.19}
+  - {type: box, x_m: -74.34, y_m: -57.31, length_m: 0.55, width_m: 0.31, yaw_deg: 0, height_m: 0.9}
+  - {type: box, x_m: 25.72, y_m: -6.69, length_m: 1.39, width_m: 0.41, yaw_deg: 0, height_m: 0.89}
+  - {type: cylinder, x_m: -68.79, y_m: -5.36, radius_m: 0.57, height_m: 1.91}
+  - {type: box, x_m: 66.86, y_m: 35.05, length_m: 1.39, width_m: 1.43, yaw_deg: 30, height_m: 0.33}
+  - {type: box, x_m: -12.85, y_m: 73.55, length_m: 0.66, width_m: 1.21, yaw_deg: 10, height_m: 1.98}
+  - {type: cylinder, x_m: 46.59, y_m: -24.31, radius_m: 0.61, height_m: 0.67}
+  - {type: cylinder, x_m: -27.2, y_m: 53.52, radius_m: 0.47, height_m: 0.82}
+  - {type: cylinder, x_m: 87.5, y_m: 81.16, radius_m: 0.6, height_m: 1.66}
+  - {type: box, x_m: 96.21, y_m: -82.33, length_m: 1.47, width_m: 1.22, yaw_deg: 10, height_m: 1.21}
+  - {type: cylinder, x_m: -12.24, y_m: 2.47, radius_m: 0.28, height_m: 1.76}
+  - {type: box, x_m: 82.39, y_m: -52.08, length_m: 1.0, width_m: 0.61, yaw_deg: 75, height_m: 0.54}
+  - {type: box, x_m: 49.64, y_m: -25.09, length_m: 1.43, width_m: 0.63, yaw_deg: 10, height_m: 0.96}
+  - {type: box, x_m: -89.51, y_m: 14.26, length_m: 0.67, width_m: 1.43, yaw_deg: 45, height_m: 0.99}
+  - {type: box, x_m: -24.79, y_m: -97.1, length_m: 0.83, width_m: 1.19, yaw_deg: 20, height_m: 0.39}
+  - {type: hole, x_m: -33.4, y_m: 92.93, length_m: 0.82, width_m: 0.48, yaw_deg: 60, depth_m: 0.96}
+  - {type: box, x_m: -47.67, y_m: -32.35, length_m: 1.06, width_m: 0.97, yaw_deg: 10, height_m: 0.72}
+  - {type: box, x_m: 64.68, y_m: 64.54, length_m: 0.47, width_m: 0.34, yaw_deg: 30, height_m: 1.89}
+  - {type: box, x_m: 36.01, y_m: -30.43, length_m: 0.46, width_m: 1.15, yaw_deg: 10, height_m: 0.98}
+  - {type: cylinder, x_m: 66.43, y_m: -68.16, radius_m: 0.52, height_m: 1.52}
+  - {type: overhang, x_m: 94.81, y_m: 80.34, length_m: 0.51, width_m: 0.78, yaw_deg: 20, z_min_m: 1.3, height_m: 0.1}
+  - {type: box, x_m: -2.12, y_m: 65.63, length_m: 0.44, width_m: 0.93, yaw_deg: 45, height_m: 1.72}
+  - {type: cylinder, x_m: 76.1, y_m: -54.47, radius_m: 0.34, height_m: 0.44}
+  - {type: cylinder, x_m: -80.66, y_m: -83.5, radius_m: 0.53, height_m: 1.54}
+  - {type: cylinder, x_m: -30.06, y_m: -68.25, radius_m: 0.21, height_m: 1.68}
+  - {type: cylinder, x_m: -76.99, y_m: -56.46, radius_m: 0.55, height_m: 1.06}
+  - {type: box, x_m: -61.36, y_m: -13.64, length_m: 1.24, width_m: 1.05, yaw_deg: 0, height_m: 1.27}
+  - {type: box, x_m: 73.68, y_m: -68.08, length_m: 0.53, width_m: 1.01, yaw_deg: 75, height_m: 1.66}
+  - {type: overhang, x_m: -68.46, y_m: -97.69, length_m: 0.85, width_m: 0.87, yaw_deg: 60, z_min_m: 0.58, height_m: 0.1}
+  - {type: cylinder, x_m: 9.42, y_m: -51.8, radius_m: 0.55, height_m: 1.87}
+  - {type: hole, x_m: 12.13, y_m: -44.6, length_m: 1.22, width_m: 1.27, yaw_deg: 10, depth_m: 0.34}
+  - {type: box, x_m: 90.68, y_m: 37.99, length_m: 0.78, width_m: 0.38, yaw_deg: 60, height_m: 0.48}
+  - {type: overhang, x_m: 22.43, y_m: -47.8, length_m: 0.68, width_m: 0.32, yaw_deg: 10, z_min_m: 0.79, height_m: 0.46}
+  - {type: box, x_m: -21.31, y_m: -58.47, length_m: 1.47, width_m: 1.5, yaw_deg: 30, height_m: 1.26}
+  - {type: box, x_m: -22.18, y_m: 40.24, length_m: 0.47, width_m: 0.9, yaw_deg: 0, height_m: 1.13}
+  - {type: cylinder, x_m: -22.75, y_m: 21.29, radius_m: 0.15, height_m: 0.94}
+  - {type: box, x_m: 56.98, y_m: 25.67, length_m: 0.88, width_m: 0.71, yaw_deg: 60, height_m: 1.48}
+  - {type: cylinder, x_m: -96.7, y_m: 12.92, radius_m: 0.34, height_m: 1.33}
+  - {type: cylinder, x_m: -33.55, y_m: 18.33, radius_m: 0.64, height_m: 1.42}
+  - {type: overhang, x_m: 82.43, y_m: 14.23, length_m: 0.56, width_m: 0.51, yaw_deg: 10, z_min_m: 1.24, height_m: 0.16}
+  - {type: cylinder, x_m: -96.92, y_m: 6.06, radius_m: 0.55, height_m: 1.62}
+  - {type: box, x_m: 53.71, y_m: 38.83, length_m: 1.11, width_m: 1.33, yaw_deg: 75, height_m: 1.32}
+  - {type: hole, x_m: 81.16, y_m: -82.0, length_m: 1.28, width_m: 1.15, yaw_deg: 60, depth_m: 0.78}
+  - {type: box, x_m: 64.63, y_m: 9.74, length_m: 1.11, width_m: 0.44, yaw_deg: 60, height_m: 0.31}
+  - {type: box, x_m: -50.61, y_m: -64.04, length_m: 1.07, width_m: 1.37, yaw_deg: 10, height_m: 0.62}
+  - {type: hole, x_m: -72.59, y_m: -87.0, length_m: 1.13, width_m: 0.32, yaw_deg: 30, depth_m: 0.38}
+  - {type: cylinder, x_m: 33.27, y_m: 71.6, radius_m: 0.46, height_m: 0.48}
+  - {type: cylinder, x_m: -17.07, y_m: 63.67, radius_m: 0.33, height_m: 1.41}
+  - {type: box, x_m: -76.56, y_m: 73.97, length_m: 0.41, width_m: 1.34, yaw_deg: 10, height_m: 1.16}
+  - {type: cylinder, x_m: 56.13, y_m: -98.65, radius_m: 0.3, height_m: 1.99}
+  - {type: cylinder, x_m: -98.95, y_m: -5.05, radius_m: 0.5, height_m: 1.69}
+  - {type: box, x_m: -35.84, y_m: 63.39, length_m: 1.46, width_m: 0.94, yaw_deg: 0, height_m: 1.74}
+  - {type: hole, x_m: 12.88, y_m: 97.35, length_m: 0.34, width_m: 0.36, yaw_deg: 20, depth_m: 0.8}
+  - {type: cylinder, x_m: 44.83, y_m: 38.7, radius_m: 0.64, height_m: 1.58}
+  - {type: box, x_m: 96.85, y_m: 98.98, length_m: 0.87, width_m: 1.25, yaw_deg: 10, height_m: 0.42}
+  - {type: cylinder, x_m: 50.15, y_m: -94.19, radius_m: 0.67, height_m: 0.88}
+  - {type: cylinder, x_m: -10.18, y_m: 22.44, radius_m: 0.55, height_m: 1.31}
+  - {type: cylinder, x_m: -22.24, y_m: 74.87, radius_m: 0.59, height_m: 1.43}
+  - {type: cylinder, x_m: -37.06, y_m: 84.65, radius_m: 0.18, height_m: 1.41}
+  - {type: cylinder, x_m: -34.24, y_m: 83.77, radius_m: 0.64, height_m: 1.91}
+  - {type: cylinder, x_m: 87.64, y_m: -28.26, radius_m: 0.74, height_m: 0.31}
+  - {type: box, x_m: -61.19, y_m: 61.45, length_m: 0.61, width_m: 0.99, yaw_deg: 0, height_m: 1.55}
+  - {type: box, x_m: 49.39, y_m: 90.48, length_m: 1.47, width_m: 0.6, yaw_deg: 10, height_m: 1.57}
+  - {type: cylinder, x_m: -57.56, y_m: 45.86, radius_m: 0.58, height_m: 1.32}
+  - {type: cylinder, x_m: -12.85, y_m: 66.64, radius_m: 0.66, height_m: 1.65}
+  - {type: box, x_m: -36.42, y_m: -88.41, length_m: 0.96, width_m: 0.37, yaw_deg: 75, height_m: 0.41}
+  - {type: box, x_m: 25.13, y_m: -26.79, length_m: 1.48, width_m: 0.59, yaw_deg: 0, height_m: 1.45}
+  - {type: box, x_m: -94.73, y_m: -9.02, length_m: 0.66, width_m: 0.48, yaw_deg: 45, height_m: 0.89}
+  - {type: box, x_m: -80.22, y_m: 36.71, length_m: 0.48, width_m: 0.44, yaw_deg: 0, height_m: 1.45}
+  - {type: hole, x_m: -59.84, y_m: -53.01, length_m: 0.86, width_m: 0.97, yaw_deg: 10, depth_m: 0.66}
+  - {type: box, x_m: 6.78, y_m: 92.21, length_m: 1.4, width_m: 1.09, yaw_deg: 60, height_m: 1.0}
+  - {type: overhang, x_m: 85.84, y_m: -76.4, length_m: 0.54, width_m: 0.69, yaw_deg: 45, z_min_m: 1.4, height_m: 0.47}
+  - {type: cylinder, x_m: 48.65, y_m: -31.47, radius_m: 0.61, height_m: 0.5}
+  - {type: cylinder, x_m: -39.69, y_m: -30.89, radius_m: 0.66, height_m: 0.34}
+  - {type: cylinder, x_m: 94.98, y_m: -45.24, radius_m: 0.41, height_m: 0.95}
+  - {type: cylinder, x_m: 27.37, y_m: 55.62, radius_m: 0.29, height_m: 1.57}
+  - {type: box, x_m: 79.02, y_m: -29.93, length_m: 0.94, width_m: 0.57, yaw_deg: 60, height_m: 0.84}
+  - {type: box, x_m: 58.05, y_m: 71.16, length_m: 0.69, width_m: 1.49, yaw_deg: 45, height_m: 0.94}
+  - {type: box, x_m: 66.65, y_m: -68.43, length_m: 1.34, width_m: 1.19, yaw_deg: 10, height_m: 0.97}
+  - {type: cylinder, x_m: -32.86, y_m: -52.85, radius_m: 0.62, height_m: 0.35}
+  - {type: cylinder, x_m: 13.5, y_m: 87.95, radius_m: 0.2, height_m: 1.62}
+  - {type: box, x_m: -65.15, y_m: -79.7, length_m: 1.09, width_m: 0.32, yaw_deg: 20, height_m: 1.81}
+  - {type: box, x_m: 4.74, y_m: -35.94, length_m: 0.93, width_m: 0.53, yaw_deg: 0, height_m: 0.78}
+  - {type: cylinder, x_m: 5.91, y_m: -92.72, radius_m: 0.36, height_m: 1.43}
+  - {type: hole, x_m: -2.52, y_m: -50.75, length_m: 0.44, width_m: 1.36, yaw_deg: 60, depth_m: 0.24}
+  - {type: cylinder, x_m: -48.12, y_m: -0.93, radius_m: 0.49, height_m: 0.44}
+  - {type: hole, x_m: -93.98, y_m: 84.94, length_m: 1.37, width_m: 0.66, yaw_deg: 30, depth_m: 0.21}
+  - {type: cylinder, x_m: -81.72, y_m: -55.44, radius_m: 0.41, height_m: 0.43}
+  - {type: box, x_m: -15.91, y_m: 77.95, length_m: 0.97, width_m: 0.35, yaw_deg: 0, height_m: 1.1}
+  - {type: cylinder, x_m: -43.71, y_m: -55.9, radius_m: 0.35, height_m: 1.16}
+  - {type: hole, x_m: -25.66, y_m: 93.65, length_m: 0.89, width_m: 0.94, yaw_deg: 20, depth_m: 0.38}
+  - {type: cylinder, x_m: 26.29, y_m: -74.93, radius_m: 0.67, height_m: 1.02}
+  - {type: cylinder, x_m: 75.95, y_m: 68.3, radius_m: 0.17, height_m: 0.61}
+  - {type: cylinder, x_m: 41.17, y_m: -44.69, radius_m: 0.72, height_m: 1.68}
+  - {type: cylinder, x_m: 62.63, y_m: -59.48, radius_m: 0.27, height_m: 1.67}
+  - {type: cylinder, x_m: -91.86, y_m: -5.95, radius_m: 0.24, height_m: 1.05}
+  - {type: hole, x_m: -95.23, y_m: -65.42, length_m: 0.35, width_m: 0.86, yaw_deg: 75, depth_m: 0.23}
+  - {type: box, x_m: 47.77, y_m: 29.3, length_m: 0.81, width_m: 1.37, yaw_deg: 45, height_m: 1.39}
+  - {type: box, x_m: -9.74, y_m: 29.56, length_m: 0.31, width_m: 1.02, yaw_deg: 45, height_m: 1.8}
+  - {type: overhang, x_m: 9.52, y_m: -87.48, length_m: 0.77, width_m: 1.04, yaw_deg: 60, z_min_m: 0.93, height_m: 0.38}
+  - {type: overhang, x_m: -6.7, y_m: -3.34, length_m: 1.4, width_m: 1.06, yaw_deg: 20, z_min_m: 1.04, height_m: 0.23}
+  - {type: cylinder, x_m: 34.09, y_m: -24.43, radius_m: 0.41, height_m: 1.48}
+  - {type: overhang, x_m: 28.94, y_m: 15.29, length_m: 1.19, width_m: 0.82, yaw_deg: 60, z_min_m: 0.98, height_m: 0.34}
+  - {type: overhang, x_m: 18.39, y_m: -54.46, length_m: 1.49, width_m: 0.8, yaw_deg: 45, z_min_m: 0.82, height_m: 0.08}
+  - {type: box, x_m: -97.08, y_m: 54.57, length_m: 1.48, width_m: 1.05, yaw_deg: 30, height_m: 1.01}
+  - {type: box, x_m: -84.0, y_m: -52.02, length_m: 1.43, width_m: 0.97, yaw_deg: 20, height_m: 0.81}
+  - {type: cylinder, x_m: 54.65, y_m: 20.32, radius_m: 0.22, height_m: 0.41}
+  - {type: overhang, x_m: -61.38, y_m: 38.48, length_m: 1.39, width_m: 0.45, yaw_deg: 60, z_min_m: 1.1, height_m: 0.35}
+  - {type: box, x_m: -46.7, y_m: 46.92, length_m: 1.33, width_m: 1.43, yaw_deg: 20, height_m: 1.06}
+  - {type: box, x_m: 43.03, y_m: 55.31, length_m: 0.35, width_m: 0.32, yaw_deg: 30, height_m: 1.27}
+  - {type: cylinder, x_m: 67.7, y_m: -24.38, radius_m: 0.42, height_m: 1.73}
+  - {type: hole, x_m: 43.21, y_m: -95.83, length_m: 0.32, width_m: 1.22, yaw_deg: 20, depth_m: 0.98}
+  - {type: cylinder, x_m: -62.92, y_m: -80.98, radius_m: 0.65, height_m: 1.68}
+  - {type: box, x_m: -93.82, y_m: -64.27, length_m: 1.22, width_m: 0.69, yaw_deg: 30, height_m: 1.55}
+  - {type: cylinder, x_m: 21.58, y_m: -66.12, radius_m: 0.29, height_m: 0.73}
+  - {type: box, x_m: -5.77, y_m: 55.88, length_m: 0.96, width_m: 0.69, yaw_deg: 75, height_m: 1.28}
+  - {type: overhang, x_m: 34.74, y_m: 39.05, length_m: 0.47, width_m: 0.86, yaw_deg: 75, z_min_m: 1.41, height_m: 0.35}
+  - {type: box, x_m: 94.07, y_m: 33.85, length_m: 1.44, width_m: 0.35, yaw_deg: 75, height_m: 1.77}
+  - {type: overhang, x_m: -55.83, y_m: -60.98, length_m: 0.44, width_m: 0.4, yaw_deg: 20, z_min_m: 0.5, height_m: 0.33}
+  - {type: cylinder, x_m: 90.52, y_m: 81.52, radius_m: 0.41, height_m: 1.06}
+  - {type: cylinder, x_m: -48.37, y_m: -33.7, radius_m: 0.21, height_m: 1.78}
+  - {type: cylinder, x_m: -77.0, y_m: 65.35, radius_m: 0.7, height_m: 1.71}
+  - {type: cylinder, x_m: -82.92, y_m: -21.81, radius_m: 0.18, height_m: 0.96}
+  - {type: hole, x_m: -20.44, y_m: -0.03, length_m: 1.12, width_m: 0.87, yaw_deg: 45, depth_m: 0.42}
+  - {type: cylinder, x_m: 48.93, y_m: 90.05, radius_m: 0.21, height_m: 1.45}
+  - {type: box, x_m: -4.72, y_m: 1.21, length_m: 1.08, width_m: 1.42, yaw_deg: 60, height_m: 0.49}
+  - {type: cylinder, x_m: -5.47, y_m: 85.78, radius_m: 0.69, height_m: 1.17}
+  - {type: hole, x_m: -23.53, y_m: 85.11, length_m: 1.28, width_m: 0.42, yaw_deg: 10, depth_m: 0.23}
+  - {type: cylinder, x_m: 76.35, y_m: 91.19, radius_m: 0.21, height_m: 1.92}
+  - {type: hole, x_m: 63.57, y_m: -84.6, length_m: 1.27, width_m: 0.33, yaw_deg: 30, depth_m: 0.47}
+  - {type: cylinder, x_m: 95.15, y_m: -46.54, radius_m: 0.56, height_m: 1.28}
+  - {type: cylinder, x_m: -58.93, y_m: -48.12, radius_m: 0.33, height_m: 0.43}
+  - {type: box, x_m: 71.09, y_m: 90.17, length_m: 0.67, width_m: 0.31, yaw_deg: 20, height_m: 1.01}
+  - {type: cylinder, x_m: 98.38, y_m: -81.53, radius_m: 0.46, height_m: 1.6}
+  - {type: box, x_m: 48.13, y_m: -83.01, length_m: 0.97, width_m: 0.89, yaw_deg: 60, height_m: 0.85}
+  - {type: cylinder, x_m: 34.79, y_m: -46.35, radius_m: 0.33, height_m: 0.47}
+  - {type: box, x_m: -57.54, y_m: -97.58, length_m: 1.37, width_m: 0.74, yaw_deg: 75, height_m: 1.29}
+  - {type: overhang, x_m: -50.74, y_m: 45.63, length_m: 1.13, width_m: 0.75, yaw_deg: 45, z_min_m: 1.03, height_m: 0.38}
+  - {type: cylinder, x_m: -28.6, y_m: -36.2, radius_m: 0.15, height_m: 1.49}
+  - {type: cylinder, x_m: -97.62, y_m: -82.67, radius_m: 0.55, height_m: 0.8}
+  - {type: cylinder, x_m: -1.45, y_m: -41.05, radius_m: 0.4, height_m: 1.28}
+  - {type: overhang, x_m: -33.32, y_m: -62.81, length_m: 1.15, width_m: 1.29, yaw_deg: 10, z_min_m: 0.4, height_m: 0.07}
+  - {type: hole, x_m: 13.24, y_m: -94.0, length_m: 1.17, width_m: 1.09, yaw_deg: 60, depth_m: 0.81}
+  - {type: box, x_m: -81.67, y_m: 62.84, length_m: 0.83, width_m: 1.26, yaw_deg: 45, height_m: 1.09}
+  - {type: cylinder, x_m: 83.62, y_m: -16.91, radius_m: 0.64, height_m: 0.66}
+  - {type: box, x_m: 87.28, y_m: -70.16, length_m: 0.92, width_m: 0.83, yaw_deg: 60, height_m: 1.9}
+  - {type: cylinder, x_m: -28.23, y_m: -80.3, radius_m: 0.69, height_m: 0.81}
+  - {type: cylinder, x_m: 40.87, y_m: 5.97, radius_m: 0.35, height_m: 0.53}
+  - {type: cylinder, x_m: -93.3, y_m: 45.41, radius_m: 0.52, height_m: 0.72}
+  - {type: cylinder, x_m: -82.04, y_m: 9.3, radius_m: 0.34, height_m: 0.45}
+  - {type: box, x_m: 75.08, y_m: -55.45, length_m: 1.1, width_m: 1.4, yaw_deg: 60, height_m: 0.5}
+  - {type: box, x_m: -38.25, y_m: 11.74, length_m: 0.57, width_m: 1.08, yaw_deg: 60, height_m: 0.73}
+  - {type: box, x_m: 35.36, y_m: -7.68, length_m: 1.26, width_m: 1.22, yaw_deg: 60, height_m: 1.4}
+  - {type: cylinder, x_m: 24.31, y_m: 78.95, radius_m: 0.24, height_m: 1.29}
+  - {type: box, x_m: 13.87, y_m: 25.11, length_m: 1.04, width_m: 0.52, yaw_deg: 75, height_m: 1.62}
+  - {type: cylinder, x_m: -92.52, y_m: -82.17, radius_m: 0.48, height_m: 1.48}
+  - {type: hole, x_m: 48.28, y_m: 79.23, length_m: 1.13, width_m: 0.47, yaw_deg: 60, depth_m: 0.22}
+  - {type: cylinder, x_m: -26.33, y_m: 80.91, radius_m: 0.74, height_m: 0.63}
+  - {type: box, x_m: -36.88, y_m: -88.26, length_m: 1.08, width_m: 1.0, yaw_deg: 45, height_m: 1.03}
+  - {type: cylinder, x_m: 3.37, y_m: 81.01, radius_m: 0.55, height_m: 1.03}
+  - {type: box, x_m: 10.42, y_m: -18.01, length_m: 0.57, width_m: 1.21, yaw_deg: 75, height_m: 1.09}
+  - {type: box, x_m: 36.86, y_m: 33.27, length_m: 1.03, width_m: 0.78, yaw_deg: 45, height_m: 1.37}
+  - {type: cylinder, x_m: 26.1, y_m: 18.38, radius_m: 0.21, height_m: 1.78}
+  - {type: box, x_m: 47.97, y_m: -94.15, length_m: 0.93, width_m: 1.29, yaw_deg: 45, height_m: 0.82}
+  - {type: cylinder, x_m: -75.51, y_m: 9.26, radius_m: 0.7, height_m: 0.73}
+  - {type: box, x_m: -22.28, y_m: -50.74, length_m: 0.73, width_m: 0.7, yaw_deg: 0, height_m: 1.57}
+  - {type: hole, x_m: -15.07, y_m: 43.25, length_m: 0.67, width_m: 0.41, yaw_deg: 60, depth_m: 0.79}
+  - {type: box, x_m: -55.71, y_m: 85.97, length_m: 1.01, width_m: 1.27, yaw_deg: 20, height_m: 0.99}
+  - {type: cylinder, x_m: 90.43, y_m: 45.51, radius_m: 0.46, height_m: 1.39}
+  - {type: box, x_m: -16.28, y_m: 62.23, length_m: 1.25, width_m: 0.96, yaw_deg: 75, height_m: 0.65}
+  - {type: cylinder, x_m: -60.45, y_m: 86.49, radius_m: 0.58, height_m: 0.68}
+  - {type: cylinder, x_m: 91.84, y_m: -32.71, radius_m: 0.49, height_m: 1.28}
+  - {type: box, x_m: -16.73, y_m: 9.45, length_m: 0.3, width_m: 0.79, yaw_deg: 10, height_m: 0.92}
+  - {type: box, x_m: -7.96, y_m: -92.46, length_m: 0.39, width_m: 1.48, yaw_deg: 0, height_m: 1.47}
+  - {type: box, x_m: -65.39, y_m: 82.88, length_m: 0.49, width_m: 0.64, yaw_deg: 60, height_m: 1.73}
+  - {type: box, x_m: 4.28, y_m: -69.32, length_m: 0.51, width_m: 0.8, yaw_deg: 30, height_m: 1.82}
+  - {type: box, x_m: -79.98, y_m: -49.13, length_m: 1.37, width_m: 0.39, yaw_deg: 10, height_m: 1.84}
+  - {type: box, x_m: -42.37, y_m: 11.57, length_m: 0.34, width_m: 0.67, yaw_deg: 30, height_m: 0.4}
+  - {type: cylinder, x_m: -71.39, y_m: 65.61, radius_m: 0.41, height_m: 1.4}
+  - {type: cylinder, x_m: 44.68, y_m: 43.11, radius_m: 0.75, height_m: 0.56}
+  - {type: hole, x_m: 50.19, y_m: 3.61, length_m: 0.43, width_m: 1.35, yaw_deg: 20, depth_m: 0.8}
+  - {type: cylinder, x_m: 44.53, y_m: -17.75, radius_m: 0.61, height_m: 1.25}
+  - {type: box, x_m: -32.4, y_m: -84.99, length_m: 0.55, width_m: 0.82, yaw_deg: 20, height_m: 1.53}
+  - {type: cylinder, x_m: -18.5, y_m: 15.02, radius_m: 0.48, height_m: 0.53}
+  - {type: overhang, x_m: 75.18, y_m: -9.91, length_m: 0.97, width_m: 1.2, yaw_deg: 75, z_min_m: 1.17, height_m: 0.19}
+  - {type: box, x_m: -55.4, y_m: 33.25, length_m: 1.5, width_m: 0.57, yaw_deg: 45, height_m: 0.93}
+  - {type: cylinder, x_m: 63.43, y_m: 66.95, radius_m: 0.2, height_m: 0.64}
+  - {type: box, x_m: 94.31, y_m: -98.66, length_m: 1.27, width_m: 0.31, yaw_deg: 30, height_m: 0.47}
+  - {type: hole, x_m: -8.51, y_m: -15.33, length_m: 1.44, width_m: 0.41, yaw_deg: 45, depth_m: 0.95}
+  - {type: cylinder, x_m: -61.82, y_m: -91.98, radius_m: 0.6, height_m: 1.99}
+  - {type: cylinder, x_m: 2.23, y_m: -26.55, radius_m: 0.38, height_m: 1.45}
+  - {type: box, x_m: -5.77, y_m: -27.05, length_m: 1.47, width_m: 1.28, yaw_deg: 0, height_m: 0.6}
+  - {type: box, x_m: 59.6, y_m: 25.8, length_m: 1.3, width_m: 0.39, yaw_deg: 30, height_m: 0.49}
+  - {type: hole, x_m: -31.7, y_m: -76.9, length_m: 1.17, width_m: 0.91, yaw_deg: 0, depth_m: 0.3}
+  - {type: box, x_m: 48.03, y_m: 20.58, length_m: 1.04, width_m: 1.16, yaw_deg: 10, height_m: 0.42}
+  - {type: cylinder, x_m: -4.39, y_m: 41.54, radius_m: 0.73, height_m: 0.84}
+  - {type: hole, x_m: 80.04, y_m: -92.63, length_m: 1.47, width_m: 1.05, yaw_deg: 0, depth_m: 0.97}
+  - {type: box, x_m: 53.82, y_m: -51.21, length_m: 1.31, width_m: 0.38, yaw_deg: 60, height_m: 1.7}
+  - {type: box, x_m: -80.19, y_m: -33.11, length_m: 0.84, width_m: 0.58, yaw_deg: 45, height_m: 1.47}
+  - {type: cylinder, x_m: 34.56, y_m: -31.7, radius_m: 0.68, height_m: 1.43}
+  - {type: cylinder, x_m: -97.73, y_m: 95.92, radius_m: 0.46, height_m: 1.85}
+  - {type: hole, x_m: -82.81, y_m: -10.88, length_m: 1.48, width_m: 1.24, yaw_deg: 10, depth_m: 0.68}
+  - {type: box, x_m: 2.01, y_m: 30.19, length_m: 0.58, width_m: 1.11, yaw_deg: 30, height_m: 1.04}
+  - {type: box, x_m: 20.22, y_m: -42.4, length_m: 0.56, width_m: 0.97, yaw_deg: 75, height_m: 1.94}
+  - {type: box, x_m: 23.68, y_m: 19.24, length_m: 1.21, width_m: 1.48, yaw_deg: 75, height_m: 1.1}
+  - {type: cylinder, x_m: 77.61, y_m: 45.17, radius_m: 0.69, height_m: 0.39}
+  - {type: cylinder, x_m: 14.94, y_m: 64.9, radius_m: 0.25, height_m: 1.16}
+  - {type: box, x_m: 54.41, y_m: 73.86, length_m: 1.42, width_m: 1.45, yaw_deg: 45, height_m: 0.91}
+  - {type: cylinder, x_m: -20.26, y_m: -81.76, radius_m: 0.46, height_m: 0.98}
+  - {type: box, x_m: -7.31, y_m: -6.58, length_m: 1.48, width_m: 0.98, yaw_deg: 10, height_m: 1.76}
+  - {type: box, x_m: -93.74, y_m: 11.18, length_m: 1.05, width_m: 0.71, yaw_deg: 45, height_m: 1.0}
+  - {type: cylinder, x_m: -49.58, y_m: 14.11, radius_m: 0.26, height_m: 0.78}
+  - {type: cylinder, x_m: 38.83, y_m: -95.36, radius_m: 0.23, height_m: 1.22}
+  - {type: cylinder, x_m: -8.51, y_m: 44.67, radius_m: 0.67, height_m: 0.69}
+  - {type: box, x_m: 83.99, y_m: -29.81, length_m: 1.31, width_m: 1.29, yaw_deg: 20, height_m: 0.34}
+  - {type: hole, x_m: -25.27, y_m: -50.23, length_m: 0.35, width_m: 1.37, yaw_deg: 30, depth_m: 0.17}
+  - {type: box, x_m: -6.24, y_m: -25.33, length_m: 1.25, width_m: 0.48, yaw_deg: 10, height_m: 1.93}
+  - {type: box, x_m: -78.34, y_m: -14.37, length_m: 0.5, width_m: 0.76, yaw_deg: 20, height_m: 1.68}
+  - {type: overhang, x_m: -54.93, y_m: -42.35, length_m: 1.32, width_m: 1.12, yaw_deg: 30, z_min_m: 1.03, height_m: 0.38}
+  - {type: box, x_m: -4.62, y_m: 94.16, length_m: 1.34, width_m: 1.45, yaw_deg: 45, height_m: 1.89}
+  - {type: box, x_m: -46.64, y_m: 48.14, length_m: 1.29, width_m: 0.72, yaw_deg: 60, height_m: 1.89}
+  - {type: hole, x_m: 45.28, y_m: -60.77, length_m: 0.94, width_m: 0.92, yaw_deg: 30, depth_m: 0.46}
+  - {type: box, x_m: -68.57, y_m: 13.67, length_m: 1.38, width_m: 0.59, yaw_deg: 0, height_m: 1.98}
+  - {type: box, x_m: 22.73, y_m: -34.5, length_m: 0.75, width_m: 0.83, yaw_deg: 0, height_m: 1.52}
+  - {type: cylinder, x_m: 5.95, y_m: -35.3, radius_m: 0.72, height_m: 1.53}
+  - {type: cylinder, x_m: -53.8, y_m: -12.86, radius_m: 0.57, height_m: 1.75}
+  - {type: box, x_m: -35.34, y_m: 8.46, length_m: 0.96, width_m: 0.76, yaw_deg: 30, height_m: 1.56}
+  - {type: cylinder, x_m: -63.13, y_m: 0.83, radius_m: 0.36, height_m: 1.12}
+  - {type: box, x_m: -75.09, y_m: -76.84, length_m: 1.35, width_m: 0.86, yaw_deg: 45, height_m: 1.52}
+  - {type: box, x_m: -27.42, y_m: 3.43, length_m: 0.5, width_m: 0.35, yaw_deg: 60, height_m: 1.32}
+  - {type: cylinder, x_m: 43.51, y_m: -27.9, radius_m: 0.66, height_m: 0.68}
+  - {type: overhang, x_m: 38.94, y_m: 66.14, length_m: 0.69, width_m: 0.62, yaw_deg: 45, z_min_m: 1.14, height_m: 0.12}
+  - {type: cylinder, x_m: 30.88, y_m: 74.38, radius_m: 0.24, height_m: 1.2}
+  - {type: cylinder, x_m: 0.72, y_m: 12.35, radius_m: 0.32, height_m: 1.64}
+  - {type: box, x_m: 22.98, y_m: 56.29, length_m: 0.69, width_m: 0.8, yaw_deg: 75, height_m: 1.77}
+  - {type: box, x_m: -79.33, y_m: 61.49, length_m: 0.87, width_m: 1.01, yaw_deg: 0, height_m: 1.93}
+  - {type: hole, x_m: 59.06, y_m: -17.61, length_m: 0.55, width_m: 1.16, yaw_deg: 60, depth_m: 0.36}
+  - {type: box, x_m: -18.03, y_m: -41.81, length_m: 0.9, width_m: 1.37, yaw_deg: 10, height_m: 0.57}
+  - {type: cylinder, x_m: 8.86, y_m: -55.14, radius_m: 0.34, height_m: 0.31}
+  - {type: cylinder, x_m: -14.36, y_m: 60.84, radius_m: 0.65, height_m: 1.84}
+  - {type: hole, x_m: -13.32, y_m: -52.49, length_m: 1.25, width_m: 0.82, yaw_deg: 30, depth_m: 0.97}
+  - {type: cylinder, x_m: 9.14, y_m: -81.49, radius_m: 0.23, height_m: 0.93}
+  - {type: box, x_m: -12.97, y_m: 14.43, length_m: 1.41, width_m: 1.41, yaw_deg: 75, height_m: 1.06}
+  - {type: box, x_m: 81.64, y_m: -70.88, length_m: 0.59, width_m: 0.87, yaw_deg: 10, height_m: 0.92}
+  - {type: cylinder, x_m: -34.29, y_m: -75.28, radius_m: 0.45, height_m: 1.33}
+  - {type: cylinder, x_m: 73.02, y_m: 61.79, radius_m: 0.68, height_m: 0.34}
+  - {type: box, x_m: -1.38, y_m: 9.05, length_m: 1.33, width_m: 1.3, yaw_deg: 0, height_m: 1.7}
+  - {type: cylinder, x_m: -6.74, y_m: -40.87, radius_m: 0.33, height_m: 0.76}
+  - {type: box, x_m: 16.9, y_m: 64.72, length_m: 0.42, width_m: 0.61, yaw_deg: 60, height_m: 1.86}
+  - {type: cylinder, x_m: -68.68, y_m: -38.8, radius_m: 0.57, height_m: 1.02}
+  - {type: hole, x_m: 70.77, y_m: 23.31, length_m: 1.07, width_m: 1.1, yaw_deg: 60, depth_m: 0.54}
+  - {type: hole, x_m: 27.11, y_m: -38.35, length_m: 0.92, width_m: 1.08, yaw_deg: 30, depth_m: 0.22}
+  - {type: hole, x_m: -49.0, y_m: 6.61, length_m: 0.34, width_m: 1.38, yaw_deg: 0, depth_m: 0.83}
+  - {type: cylinder, x_m: -17.02, y_m: -82.01, radius_m: 0.43, height_m: 1.88}
+  - {type: cylinder, x_m: -38.06, y_m: -7.21, radius_m: 0.23, height_m: 1.09}
+  - {type: cylinder, x_m: 97.59, y_m: -15.63, radius_m: 0.56, height_m: 1.33}
+  - {type: cylinder, x_m: 44.78, y_m: 42.85, radius_m: 0.61, height_m: 1.57}
+  - {type: hole, x_m: -97.2, y_m: 46.06, length_m: 1.07, width_m: 0.42, yaw_deg: 20, depth_m: 0.88}
+  - {type: cylinder, x_m: 79.06, y_m: 68.12, radius_m: 0.38, height_m: 0.54}
+  - {type: box, x_m: 95.05, y_m: -86.45, length_m: 0.87, width_m: 1.45, yaw_deg: 0, height_m: 1.79}
+  - {type: hole, x_m: 32.94, y_m: 70.44, length_m: 1.08, width_m: 1.35, yaw_deg: 30, depth_m: 0.15}
+  - {type: cylinder, x_m: 57.62, y_m: -48.25, radius_m: 0.23, height_m: 1.07}
+  - {type: box, x_m: 50.56, y_m: 30.89, length_m: 1.35, width_m: 0.71, yaw_deg: 30, height_m: 0.93}
+  - {type: cylinder, x_m: -9.92, y_m: -98.34, radius_m: 0.3, height_m: 1.81}
+  - {type: hole, x_m: 60.04, y_m: 28.33, length_m: 0.8, width_m: 1.08, yaw_deg: 45, depth_m: 0.67}
+  - {type: box, x_m: 1.52, y_m: -34.42, length_m: 1.11, width_m: 1.32, yaw_deg: 0, height_m: 1.89}
+  - {type: box, x_m: 3.81, y_m: 47.19, length_m: 0.47, width_m: 1.25, yaw_deg: 45, height_m: 1.57}
+  - {type: box, x_m: -64.4, y_m: 54.27, length_m: 1.08, width_m: 0.76, yaw_deg: 20, height_m: 1.14}
+  - {type: box, x_m: 25.14, y_m: 45.92, length_m: 0.52, width_m: 0.55, yaw_deg: 60, height_m: 1.38}
+  - {type: cylinder, x_m: -32.07, y_m: 69.34, radius_m: 0.69, height_m: 1.77}
+  - {type: cylinder, x_m: 42.89, y_m: 78.25, radius_m: 0.4, height_m: 0.37}
+  - {type: box, x_m: 45.67, y_m: -54.66, length_m: 1.19, width_m: 1.12, yaw_deg: 0, height_m: 1.14}
+  - {type: box, x_m: 52.36, y_m: -22.11, length_m: 0.38, width_m: 0.42, yaw_deg: 10, height_m: 1.28}
+  - {type: cylinder, x_m: 38.16, y_m: 7.84, radius_m: 0.41, height_m: 1.99}
+  - {type: cylinder, x_m: -97.82, y_m: -54.78, radius_m: 0.3, height_m: 0.8}
+  - {type: box, x_m: 98.51, y_m: -91.98, length_m: 1.36, width_m: 0.95, yaw_deg: 10, height_m: 1.14}
+  - {type: box, x_m: 46.94, y_m: -70.48, length_m: 0.44, width_m: 1.4, yaw_deg: 10, height_m: 0.66}
+  - {type: cylinder, x_m: 0.67, y_m: -54.88, radius_m: 0.32, height_m: 1.04}
+  - {type: box, x_m: 16.21, y_m: 82.21, length_m: 0.38, width_m: 0.62, yaw_deg: 75, height_m: 0.48}
+  - {type: box, x_m: 13.51, y_m: -18.55, length_m: 1.03, width_m: 1.23, yaw_deg: 45, height_m: 0.37}
+  - {type: box, x_m: 35.26, y_m: 23.74, length_m: 0.9, width_m: 1.43, yaw_deg: 75, height_m: 0.79}
+  - {type: cylinder, x_m: -79.01, y_m: 55.54, radius_m: 0.41, height_m: 0.87}
+  - {type: cylinder, x_m: 94.68, y_m: -40.91, radius_m: 0.61, height_m: 0.91}
+  - {type: box, x_m: 38.73, y_m: -56.53, length_m: 0.38, width_m: 0.65, yaw_deg: 30, height_m: 1.59}
+  - {type: cylinder, x_m: 35.55, y_m: -79.68, radius_m: 0.21, height_m: 0.83}
+  - {type: hole, x_m: 85.25, y_m: 22.25, length_m: 0.98, width_m: 1.49, yaw_deg: 45, depth_m: 0.82}
+  - {type: cylinder, x_m: -34.9, y_m: -38.19, radius_m: 0.47, height_m: 0.84}
+  - {type: box, x_m: -63.67, y_m: 44.37, length_m: 1.45, width_m: 1.45, yaw_deg: 10, height_m: 1.61}
+  - {type: cylinder, x_m: 2.95, y_m: 85.17, radius_m: 0.59, height_m: 1.67}
+  - {type: box, x_m: 8.2, y_m: 68.69, length_m: 0.43, width_m: 0.77, yaw_deg: 75, height_m: 1.05}
+  - {type: cylinder, x_m: -41.28, y_m: -93.51, radius_m: 0.45, height_m: 0.9}
+  - {type: overhang, x_m: -11.78, y_m: -48.78, length_m: 1.43, width_m: 0.69, yaw_deg: 10, z_min_m: 1.42, height_m: 0.47}
+  - {type: box, x_m: 6.67, y_m: -83.8, length_m: 1.26, width_m: 0.89, yaw_deg: 20, height_m: 0.8}
+  - {type: overhang, x_m: 35.67, y_m: -4.16, length_m: 0.49, width_m: 1.04, yaw_deg: 60, z_min_m: 1.36, height_m: 0.49}
+  - {type: box, x_m: -8.19, y_m: -5.41, length_m: 1.43, width_m: 0.45, yaw_deg: 30, height_m: 0.34}
+  - {type: cylinder, x_m: 4.8, y_m: -49.1, radius_m: 0.3, height_m: 0.66}
+  - {type: cylinder, x_m: -94.85, y_m: -86.89, radius_m: 0.22, height_m: 1.49}
+  - {type: cylinder, x_m: -22.19, y_m: -68.11, radius_m: 0.51, height_m: 1.62}
+  - {type: box, x_m: -32.82, y_m: -47.57, length_m: 0.51, width_m: 1.29, yaw_deg: 20, height_m: 0.81}
+  - {type: box, x_m: -78.38, y_m: 57.5, length_m: 0.7, width_m: 1.01, yaw_deg: 60, height_m: 0.41}
+  - {type: cylinder, x_m: 30.16, y_m: 11.74, radius_m: 0.32, height_m: 0.34}
+  - {type: cylinder, x_m: 87.91, y_m: -63.12, radius_m: 0.49, height_m: 0.77}
+  - {type: cylinder, x_m: -6.82, y_m: 36.9, radius_m: 0.23, height_m: 1.0}
+  - {type: cylinder, x_m: 95.47, y_m: 7.23, radius_m: 0.49, height_m: 1.96}
+  - {type: cylinder, x_m: -52.97, y_m: -44.24, radius_m: 0.57, height_m: 1.58}
+  - {type: cylinder, x_m: 98.31, y_m: -40.62, radius_m: 0.65, height_m: 1.39}
+  - {type: box, x_m: 59.0, y_m: 73.92, length_m: 0.88, width_m: 0.96, yaw_deg: 10, height_m: 1.51}
+  - {type: cylinder, x_m: 80.81, y_m: -89.3, radius_m: 0.67, height_m: 0.92}
+  - {type: hole, x_m: 3.82, y_m: 34.7, length_m: 1.39, width_m: 1.33, yaw_deg: 60, depth_m: 0.27}
+  - {type: overhang, x_m: -10.43, y_m: 69.52, length_m: 1.07, width_m: 1.16, yaw_deg: 10, z_min_m: 0.88, height_m: 0.29}
+  - {type: cylinder, x_m: 54.91, y_m: -43.14, radius_m: 0.73, height_m: 0.99}
+  - {type: box, x_m: -3.47, y_m: -26.92, length_m: 0.96, width_m: 0.51, yaw_deg: 20, height_m: 0.99}
+  - {type: box, x_m: -25.63, y_m: 80.88, length_m: 1.18, width_m: 0.84, yaw_deg: 0, height_m: 1.63}
+  - {type: box, x_m: -70.71, y_m: -74.03, length_m: 0.84, width_m: 1.28, yaw_deg: 45, height_m: 0.41}
+  - {type: cylinder, x_m: -71.52, y_m: -30.84, radius_m: 0.34, height_m: 0.97}
+  - {type: box, x_m: 39.86, y_m: -86.81, length_m: 0.65, width_m: 0.65, yaw_deg: 30, height_m: 1.91}
+  - {type: box, x_m: -17.31, y_m: -37.16, length_m: 1.41, width_m: 0.84, yaw_deg: 0, height_m: 1.14}
+  - {type: hole, x_m: -89.79, y_m: 93.36, length_m: 1.39, width_m: 0.41, yaw_deg: 0, depth_m: 0.95}
+  - {type: box, x_m: -87.35, y_m: -27.03, length_m: 1.36, width_m: 0.57, yaw_deg: 20, height_m: 0.97}
+  - {type: hole, x_m: -33.3, y_m: 54.88, length_m: 0.46, width_m: 1.32, yaw_deg: 10, depth_m: 0.53}
+  - {type: box, x_m: 18.48, y_m: -67.35, length_m: 1.31, width_m: 0.37, yaw_deg: 30, height_m: 1.51}
+  - {type: cylinder, x_m: 93.66, y_m: 26.76, radius_m: 0.66, height_m: 0.91}
+  - {type: box, x_m: 17.38, y_m: -77.04, length_m: 1.09, width_m: 0.96, yaw_deg: 0, height_m: 1.66}
+  - {type: cylinder, x_m: 43.86, y_m: -54.85, radius_m: 0.22, height_m: 1.47}
+  - {type: box, x_m: 29.88, y_m: 54.25, length_m: 0.53, width_m: 1.09, yaw_deg: 75, height_m: 0.53}
+  - {type: cylinder, x_m: -3.65, y_m: -7.78, radius_m: 0.42, height_m: 1.32}
+  - {type: cylinder, x_m: 34.65, y_m: 68.32, radius_m: 0.74, height_m: 0.6}
+  - {type: cylinder, x_m: 85.73, y_m: 98.99, radius_m: 0.56, height_m: 1.03}
+  - {type: cylinder, x_m: 71.36, y_m: -91.53, radius_m: 0.66, height_m: 1.33}
+  - {type: cylinder, x_m: -31.55, y_m: -62.98, radius_m: 0.62, height_m: 1.51}
+  - {type: box, x_m: 30.95, y_m: 95.84, length_m: 0.7, width_m: 0.39, yaw_deg: 45, height_m: 1.23}
+  - {type: hole, x_m: 48.33, y_m: -64.97, length_m: 1.24, width_m: 0.86, yaw_deg: 30, depth_m: 0.56}
+  - {type: cylinder, x_m: 58.21, y_m: -20.06, radius_m: 0.32, height_m: 1.84}
+  - {type: cylinder, x_m: -16.41, y_m: 79.79, radius_m: 0.56, height_m: 1.83}
+  - {type: box, x_m: 27.7, y_m: 86.3, length_m: 0.9, width_m: 1.29, yaw_deg: 75, height_m: 1.86}
+  - {type: box, x_m: 22.06, y_m: 35.42, length_m: 0.81, width_m: 0.34, yaw_deg: 30, height_m: 0.76}
+  - {type: box, x_m: 47.75, y_m: 8.44, length_m: 0.33, width_m: 0.46, yaw_deg: 45, height_m: 1.1}
+  - {type: cylinder, x_m: 42.49, y_m: -70.92, radius_m: 0.72, height_m: 1.42}
+  - {type: overhang, x_m: -83.61, y_m: -31.63, length_m: 0.9, width_m: 1.21, yaw_deg: 0, z_min_m: 0.72, height_m: 0.38}
+  - {type: cylinder, x_m: -39.36, y_m: 43.27, radius_m: 0.28, height_m: 1.74}
+  - {type: overhang, x_m: -45.54, y_m: 62.2, length_m: 1.1, width_m: 1.32, yaw_deg: 60, z_min_m: 1.05, height_m: 0.29}
+  - {type: box, x_m: 52.94, y_m: 93.35, length_m: 0.78, width_m: 0.71, yaw_deg: 75, height_m: 0.68}
+  - {type: cylinder, x_m: -56.16, y_m: 16.98, radius_m: 0.43, height_m: 0.81}
+  - {type: cylinder, x_m: -10.83, y_m: -92.32, radius_m: 0.24, height_m: 0.83}
+  - {type: cylinder, x_m: -35.89, y_m: -89.7, radius_m: 0.5, height_m: 0.31}
+  - {type: box, x_m: -81.09, y_m: 22.32, length_m: 0.34, width_m: 0.68, yaw_deg: 60, height_m: 1.46}
+  - {type: cylinder, x_m: -42.76, y_m: 48.18, radius_m: 0.36, height_m: 0.46}
+  - {type: cylinder, x_m: -44.04, y_m: -90.73, radius_m: 0.4, height_m: 0.52}
+  - {type: box, x_m: 76.38, y_m: 91.11, length_m: 0.41, width_m: 0.32, yaw_deg: 20, height_m: 0.44}
+  - {type: box, x_m: -18.29, y_m: -88.8, length_m: 1.17, width_m: 1.21, yaw_deg: 30, height_m: 0.66}
+  - {type: cylinder, x_m: 64.15, y_m: 42.77, radius_m: 0.68, height_m: 1.28}
+  - {type: overhang, x_m: -1.93, y_m: 37.51, length_m: 0.81, width_m: 1.27, yaw_deg: 0, z_min_m: 0.84, height_m: 0.24}
+  - {type: cylinder, x_m: -81.94, y_m: 89.34, radius_m: 0.4, height_m: 1.78}
+  - {type: box, x_m: 26.93, y_m: -73.06, length_m: 1.31, width_m: 0.71, yaw_deg: 30, height_m: 0.36}
+  - {type: hole, x_m: -74.94, y_m: 6.58, length_m: 1.37, width_m: 0.53, yaw_deg: 10, depth_m: 0.66}
+  - {type: cylinder, x_m: -49.04, y_m: -50.3, radius_m: 0.55, height_m: 1.16}
+  - {type: cylinder, x_m: 49.55, y_m: 88.63, radius_m: 0.69, height_m: 1.82}
+  - {type: cylinder, x_m: 19.54, y_m: -67.09, radius_m: 0.73, height_m: 1.14}
+  - {type: box, x_m: 45.21, y_m: 1.55, length_m: 1.03, width_m: 0.59, yaw_deg: 20, height_m: 0.34}
+  - {type: box, x_m: -23.29, y_m: -47.79, length_m: 1.24, width_m: 0.77, yaw_deg: 0, height_m: 1.71}
+  - {type: box, x_m: -11.05, y_m: -47.86, length_m: 0.87, width_m: 1.48, yaw_deg: 60, height_m: 1.53}
+  - {type: cylinder, x_m: -82.27, y_m: 86.54, radius_m: 0.37, height_m: 1.03}
+  - {type: hole, x_m: 16.43, y_m: -2.35, length_m: 0.68, width_m: 1.4, yaw_deg: 30, depth_m: 0.47}
+  - {type: box, x_m: -95.96, y_m: 8.18, length_m: 1.21, width_m: 1.17, yaw_deg: 20, height_m: 1.56}
+  - {type: cylinder, x_m: 74.01, y_m: -19.08, radius_m: 0.75, height_m: 1.16}
+  - {type: cylinder, x_m: 86.61, y_m: 94.67, radius_m: 0.36, height_m: 1.88}
+  - {type: box, x_m: -28.55, y_m: -11.66, length_m: 1.06, width_m: 0.7, yaw_deg: 75, height_m: 1.79}
+  - {type: box, x_m: 75.36, y_m: -10.23, length_m: 0.33, width_m: 0.9, yaw_deg: 20, height_m: 1.58}
+  - {type: hole, x_m: 22.41, y_m: 95.72, length_m: 0.67, width_m: 0.95, yaw_deg: 20, depth_m: 0.48}
+  - {type: box, x_m: 3.33, y_m: 93.88, length_m: 0.82, width_m: 0.66, yaw_deg: 30, height_m: 1.57}
+  - {type: box, x_m: -9.68, y_m: -25.44, length_m: 0.33, width_m: 0.31, yaw_deg: 10, height_m: 0.53}
+  - {type: cylinder, x_m: -51.12, y_m: 0.14, radius_m: 0.29, height_m: 1.92}
+  - {type: cylinder, x_m: -67.23, y_m: 72.42, radius_m: 0.23, height_m: 1.85}
+  - {type: cylinder, x_m: -56.64, y_m: -74.95, radius_m: 0.26, height_m: 1.31}
+  - {type: cylinder, x_m: 19.08, y_m: -61.93, radius_m: 0.5, height_m: 0.54}
+  - {type: overhang, x_m: -57.14, y_m: -90.11, length_m: 0.34, width_m: 0.98, yaw_deg: 30, z_min_m: 0.48, height_m: 0.48}
+  - {type: cylinder, x_m: 59.75, y_m: -84.06, radius_m: 0.41, height_m: 0.66}
+  - {type: cylinder, x_m: 51.42, y_m: 80.48, radius_m: 0.27, height_m: 1.89}
+  - {type: cylinder, x_m: 98.13, y_m: -37.59, radius_m: 0.23, height_m: 0.85}
+  - {type: box, x_m: 42.12, y_m: -71.08, length_m: 0.64, width_m: 0.36, yaw_deg: 45, height_m: 0.85}
+  - {type: hole, x_m: 1.94, y_m: -66.23, length_m: 1.04, width_m: 1.38, yaw_deg: 75, depth_m: 0.98}
+  - {type: box, x_m: -33.66, y_m: 53.34, length_m: 1.26, width_m: 1.38, yaw_deg: 20, height_m: 1.12}
+  - {type: cylinder, x_m: -24.4, y_m: -91.09, radius_m: 0.64, height_m: 1.7}
+  - {type: hole, x_m: 67.56, y_m: 76.44, length_m: 0.97, width_m: 0.73, yaw_deg: 45, depth_m: 0.24}
+  - {type: cylinder, x_m: 3.94, y_m: -26.67, radius_m: 0.45, height_m: 0.59}
+  - {type: cylinder, x_m: -75.52, y_m: 81.08, radius_m: 0.58, height_m: 1.96}
+  - {type: cylinder, x_m: 18.26, y_m: 5.15, radius_m: 0.66, height_m: 1.29}
+  - {type: cylinder, x_m: -46.97, y_m: -86.04, radius_m: 0.27, height_m: 0.39}
+  - {type: cylinder, x_m: 51.79, y_m: 3.24, radius_m: 0.36, height_m: 1.71}
+  - {type: box, x_m: 29.41, y_m: -20.89, length_m: 0.92, width_m: 0.73, yaw_deg: 20, height_m: 0.66}
+  - {type: cylinder, x_m: 49.82, y_m: 86.95, radius_m: 0.54, height_m: 1.28}
+  - {type: cylinder, x_m: 5.67, y_m: 5.78, radius_m: 0.2, height_m: 1.23}
+  - {type: cylinder, x_m: -77.74, y_m: 66.26, radius_m: 0.35, height_m: 0.71}
+  - {type: cylinder, x_m: -37.58, y_m: -95.12, radius_m: 0.69, height_m: 1.67}
+  - {type: box, x_m: -38.07, y_m: 54.78, length_m: 0.89, width_m: 1.44, yaw_deg: 0, height_m: 1.37}
+  - {type: box, x_m: -36.18, y_m: -89.13, length_m: 1.12, width_m: 0.41, yaw_deg: 10, height_m: 1.15}
+  - {type: hole, x_m: 93.85, y_m: 36.13, length_m: 1.48, width_m: 1.32, yaw_deg: 0, depth_m: 0.24}
+  - {type: cylinder, x_m: 27.89, y_m: 34.15, radius_m: 0.55, height_m: 1.58}
+  - {type: box, x_m: 80.95, y_m: 43.42, length_m: 1.08, width_m: 0.47, yaw_deg: 30, height_m: 1.05}
+  - {type: cylinder, x_m: -28.11, y_m: -72.52, radius_m: 0.67, height_m: 0.42}
+  - {type: box, x_m: 16.15, y_m: -72.47, length_m: 0.87, width_m: 1.32, yaw_deg: 60, height_m: 1.44}
+  - {type: cylinder, x_m: 4.35, y_m: 15.75, radius_m: 0.51, height_m: 1.46}
+  - {type: box, x_m: 43.79, y_m: 56.06, length_m: 1.13, width_m: 0.69, yaw_deg: 30, height_m: 1.55}
+  - {type: box, x_m: -28.93, y_m: -25.47, length_m: 1.46, width_m: 0.7, yaw_deg: 45, height_m: 1.71}
+  - {type: overhang, x_m: 95.97, y_m: 73.09, length_m: 0.52, width_m: 1.16, yaw_deg: 75, z_min_m: 0.69, height_m: 0.17}
+  - {type: box, x_m: 84.15, y_m: 52.8, length_m: 0.49, width_m: 0.82, yaw_deg: 0, height_m: 1.91}
+  - {type: hole, x_m: -29.03, y_m: 96.32, length_m: 0.48, width_m: 0.85, yaw_deg: 20, depth_m: 0.71}
+  - {type: cylinder, x_m: -13.92, y_m: 26.0, radius_m: 0.51, height_m: 0.92}
+  - {type: cylinder, x_m: -16.9, y_m: 77.19, radius_m: 0.47, height_m: 1.85}
+  - {type: box, x_m: -51.38, y_m: 40.47, length_m: 1.29, width_m: 1.27, yaw_deg: 75, height_m: 1.47}
+  - {type: box, x_m: -33.03, y_m: -61.42, length_m: 0.31, width_m: 0.78, yaw_deg: 60, height_m: 0.91}
+  - {type: box, x_m: 3.67, y_m: 77.88, length_m: 0.63, width_m: 1.29, yaw_deg: 0, height_m: 0.9}
+  - {type: box, x_m: 43.25, y_m: -90.47, length_m: 0.8, width_m: 1.21, yaw_deg: 10, height_m: 1.72}
+  - {type: cylinder, x_m: 61.56, y_m: -41.28, radius_m: 0.29, height_m: 0.59}
+  - {type: hole, x_m: -65.3, y_m: 70.94, length_m: 0.74, width_m: 0.62, yaw_deg: 45, depth_m: 0.82}
+  - {type: cylinder, x_m: -90.28, y_m: -20.59, radius_m: 0.47, height_m: 1.27}
+  - {type: box, x_m: 17.25, y_m: -23.5, length_m: 1.0, width_m: 0.97, yaw_deg: 45, height_m: 1.48}
+  - {type: box, x_m: 17.53, y_m: -8.25, length_m: 1.36, width_m: 1.26, yaw_deg: 60, height_m: 0.74}
+  - {type: box, x_m: 88.26, y_m: 2.13, length_m: 0.48, width_m: 0.7, yaw_deg: 10, height_m: 1.01}
+  - {type: box, x_m: 43.04, y_m: 72.54, length_m: 1.22, width_m: 0.65, yaw_deg: 45, height_m: 1.34}
+  - {type: cylinder, x_m: 16.3, y_m: 79.26, radius_m: 0.58, height_m: 1.99}
+  - {type: box, x_m: 6.14, y_m: 19.61, length_m: 1.49, width_m: 0.43, yaw_deg: 10, height_m: 1.95}
+  - {type: box, x_m: 8.77, y_m: 14.22, length_m: 1.47, width_m: 1.38, yaw_deg: 0, height_m: 0.67}
+  - {type: cylinder, x_m: -18.61, y_m: -7.09, radius_m: 0.24, height_m: 1.42}
+  - {type: box, x_m: -65.1, y_m: -79.9, length_m: 1.16, width_m: 1.28, yaw_deg: 10, height_m: 1.12}
+  - {type: box, x_m: 56.62, y_m: -17.49, length_m: 0.85, width_m: 1.37, yaw_deg: 10, height_m: 0.33}
+  - {type: overhang, x_m: 4.18, y_m: 78.74, length_m: 0.93, width_m: 0.94, yaw_deg: 75, z_min_m: 1.5, height_m: 0.09}
+  - {type: box, x_m: 97.01, y_m: -43.34, length_m: 1.33, width_m: 0.67, yaw_deg: 0, height_m: 1.69}
+  - {type: cylinder, x_m: 52.25, y_m: -14.56, radius_m: 0.65, height_m: 0.55}
+  - {type: cylinder, x_m: -16.55, y_m: -71.67, radius_m: 0.6, height_m: 1.93}
+  - {type: cylinder, x_m: 53.51, y_m: 65.9, radius_m: 0.21, height_m: 0.65}
+  - {type: box, x_m: -85.45, y_m: 25.74, length_m: 0.65, width_m: 1.26, yaw_deg: 45, height_m: 1.89}
+  - {type: box, x_m: 49.33, y_m: 33.34, length_m: 0.39, width_m: 0.63, yaw_deg: 0, height_m: 1.24}
+  - {type: box, x_m: -46.69, y_m: 37.61, length_m: 1.22, width_m: 1.06, yaw_deg: 0, height_m: 1.78}
+  - {type: hole, x_m: 54.8, y_m: -96.0, length_m: 0.91, width_m: 0.46, yaw_deg: 20, depth_m: 0.56}
+  - {type: box, x_m: -28.61, y_m: -93.75, length_m: 0.52, width_m: 0.55, yaw_deg: 30, height_m: 1.21}
+  - {type: box, x_m: -53.62, y_m: 88.91, length_m: 1.01, width_m: 0.85, yaw_deg: 45, height_m: 0.49}
+  - {type: cylinder, x_m: 88.09, y_m: -44.08, radius_m: 0.3, height_m: 1.54}
+  - {type: box, x_m: -76.92, y_m: 46.84, length_m: 1.12, width_m: 0.35, yaw_deg: 45, height_m: 1.89}
+  - {type: cylinder, x_m: -21.41, y_m: -22.32, radius_m: 0.64, height_m: 0.38}
+  - {type: cylinder, x_m: 19.5, y_m: -62.07, radius_m: 0.33, height_m: 0.56}
+  - {type: box, x_m: -40.39, y_m: -62.16, length_m: 0.97, width_m: 1.12, yaw_deg: 45, height_m: 1.12}
+  - {type: cylinder, x_m: 93.83, y_m: -44.4, radius_m: 0.44, height_m: 0.44}
+  - {type: cylinder, x_m: -5.81, y_m: -63.4, radius_m: 0.23, height_m: 1.26}
+  - {type: overhang, x_m: -74.16, y_m: -2.06, length_m: 0.82, width_m: 0.78, yaw_deg: 45, z_min_m: 1.38, height_m: 0.09}
+  - {type: box, x_m: 8.0, y_m: -12.5, length_m: 1.46, width_m: 0.89, yaw_deg: 20, height_m: 1.32}
+  - {type: cylinder, x_m: -69.1, y_m: 51.22, radius_m: 0.45, height_m: 0.85}
+  - {type: cylinder, x_m: -42.68, y_m: -78.78, radius_m: 0.38, height_m: 1.67}
+  - {type: box, x_m: 76.7, y_m: 88.35, length_m: 0.48, width_m: 1.24, yaw_deg: 20, height_m: 0.38}
+  - {type: hole, x_m: 37.38, y_m: -72.01, length_m: 1.13, width_m: 0.46, yaw_deg: 30, depth_m: 0.87}
+  - {type: cylinder, x_m: 0.29, y_m: -86.7, radius_m: 0.31, height_m: 1.41}
+  - {type: cylinder, x_m: -10.85, y_m: -37.84, radius_m: 0.26, height_m: 0.92}
+  - {type: box, x_m: 18.61, y_m: -43.06, length_m: 0.48, width_m: 0.53, yaw_deg: 20, height_m: 1.7}
+  - {type: cylinder, x_m: 15.19, y_m: -72.04, radius_m: 0.51, height_m: 1.68}
+  - {type: box, x_m: -90.47, y_m: -76.15, length_m: 1.25, width_m: 0.61, yaw_deg: 20, height_m: 0.77}
+  - {type: box, x_m: -14.24, y_m: -11.01, length_m: 1.37, width_m: 0.68, yaw_deg: 20, height_m: 1.21}
+  - {type: cylinder, x_m: -2.2, y_m: -67.5, radius_m: 0.36, height_m: 0.49}
+  - {type: box, x_m: 93.91, y_m: -19.5, length_m: 1.04, width_m: 1.03, yaw_deg: 20, height_m: 1.08}
+  - {type: box, x_m: 80.41, y_m: -82.67, length_m: 1.22, width_m: 1.42, yaw_deg: 45, height_m: 1.09}
+  - {type: box, x_m: -76.38, y_m: -19.82, length_m: 0.64, width_m: 0.96, yaw_deg: 45, height_m: 1.36}
+  - {type: box, x_m: 85.32, y_m: 33.12, length_m: 1.24, width_m: 0.81, yaw_deg: 60, height_m: 1.21}
+  - {type: hole, x_m: -90.54, y_m: 45.24, length_m: 0.41, width_m: 0.86, yaw_deg: 30, depth_m: 0.94}
+  - {type: box, x_m: 0.26, y_m: 96.86, length_m: 0.73, width_m: 1.07, yaw_deg: 30, height_m: 0.87}
+  - {type: cylinder, x_m: -56.61, y_m: 28.84, radius_m: 0.65, height_m: 0.96}
+  - {type: cylinder, x_m: 4.4, y_m: -79.56, radius_m: 0.44, height_m: 0.62}
+  - {type: cylinder, x_m: -51.41, y_m: -51.64, radius_m: 0.23, height_m: 0.32}
+  - {type: cylinder, x_m: -60.85, y_m: 0.58, radius_m: 0.53, height_m: 1.03}
+  - {type: box, x_m: 18.67, y_m: 62.83, length_m: 0.66, width_m: 1.08, yaw_deg: 75, height_m: 0.71}
+  - {type: overhang, x_m: 18.11, y_m: -5.77, length_m: 0.79, width_m: 1.08, yaw_deg: 30, z_min_m: 0.7, height_m: 0.15}
+  - {type: cylinder, x_m: -63.39, y_m: 36.2, radius_m: 0.35, height_m: 0.32}
+  - {type: overhang, x_m: -19.32, y_m: -38.0, length_m: 0.69, width_m: 0.51, yaw_deg: 45, z_min_m: 0.84, height_m: 0.46}
+  - {type: box, x_m: 55.65, y_m: -84.79, length_m: 0.3, width_m: 1.31, yaw_deg: 75, height_m: 1.38}
+  - {type: box, x_m: -19.64, y_m: -17.2, length_m: 1.46, width_m: 1.12, yaw_deg: 20, height_m: 0.86}
+  - {type: cylinder, x_m: 4.3, y_m: -61.18, radius_m: 0.54, height_m: 1.76}
+  - {type: box, x_m: 34.09, y_m: 53.12, length_m: 0.93, width_m: 0.43, yaw_deg: 30, height_m: 1.24}
+  - {type: box, x_m: 76.27, y_m: 74.02, length_m: 1.28, width_m: 1.42, yaw_deg: 0, height_m: 0.72}
+  - {type: box, x_m: -74.31, y_m: 20.53, length_m: 0.77, width_m: 0.44, yaw_deg: 45, height_m: 0.42}
+  - {type: cylinder, x_m: 74.52, y_m: -48.8, radius_m: 0.68, height_m: 1.42}
+  - {type: hole, x_m: 63.04, y_m: -22.16, length_m: 0.93, width_m: 1.23, yaw_deg: 0, depth_m: 0.71}
+  - {type: box, x_m: 51.52, y_m: 32.43, length_m: 0.75, width_m: 1.5, yaw_deg: 20, height_m: 1.27}
+  - {type: hole, x_m: 32.79, y_m: 80.11, length_m: 1.03, width_m: 1.03, yaw_deg: 20, depth_m: 0.27}
+  - {type: cylinder, x_m: -29.26, y_m: -0.84, radius_m: 0.56, height_m: 0.37}
+  - {type: overhang, x_m: -21.07, y_m: -98.56, length_m: 0.73, width_m: 1.17, yaw_deg: 0, z_min_m: 1.18, height_m: 0.38}
+  - {type: cylinder, x_m: 87.89, y_m: 32.42, radius_m: 0.2, height_m: 0.87}
+  - {type: overhang, x_m: 12.15, y_m: 83.43, length_m: 1.21, width_m: 0.72, yaw_deg: 20, z_min_m: 0.8, height_m: 0.25}
+  - {type: cylinder, x_m: 7.53, y_m: 77.53, radius_m: 0.51, height_m: 1.42}
+  - {type: box, x_m: 55.67, y_m: 26.16, length_m: 1.32, width_m: 1.26, yaw_deg: 45, height_m: 0.7}
+  - {type: cylinder, x_m: 51.23, y_m: 44.18, radius_m: 0.2, height_m: 1.56}
+  - {type: box, x_m: 93.69, y_m: -58.28, length_m: 0.31, width_m: 1.06, yaw_deg: 10, height_m: 0.83}
+  - {type: box, x_m: -37.49, y_m: -46.47, length_m: 1.09, width_m: 0.46, yaw_deg: 30, height_m: 1.06}
+  - {type: cylinder, x_m: -50.28, y_m: -97.16, radius_m: 0.58, height_m: 1.39}
+  - {type: box, x_m: 49.33, y_m: -22.85, length_m: 1.01, width_m: 0.97, yaw_deg: 30, height_m: 0.95}
+  - {type: hole, x_m: -87.09, y_m: 67.02, length_m: 1.0, width_m: 0.53, yaw_deg: 45, depth_m: 0.91}
+  - {type: box, x_m: -90.69, y_m: -31.15, length_m: 0.45, width_m: 0.71, yaw_deg: 30, height_m: 0.36}
+  - {type: cylinder, x_m: 32.72, y_m: -68.34, radius_m: 0.21, height_m: 1.59}
+  - {type: hole, x_m: 23.55, y_m: -84.98, length_m: 0.81, width_m: 0.9, yaw_deg: 30, depth_m: 0.84}
+  - {type: box, x_m: 78.4, y_m: 35.0, length_m: 0.95, width_m: 1.26, yaw_deg: 10, height_m: 0.31}
+  - {type: box, x_m: 83.52, y_m: 40.33, length_m: 1.4, width_m: 1.23, yaw_deg: 30, height_m: 1.55}
+  - {type: box, x_m: -9.98, y_m: -91.46, length_m: 0.31, width_m: 1.2, yaw_deg: 0, height_m: 0.77}
+  - {type: cylinder, x_m: 46.48, y_m: -7.41, radius_m: 0.33, height_m: 0.86}
+  - {type: cylinder, x_m: -96.77, y_m: 1.13, radius_m: 0.32, height_m: 0.47}
+  - {type: box, x_m: 41.71, y_m: -51.41, length_m: 1.01, width_m: 1.27, yaw_deg: 0, height_m: 1.99}
+  - {type: box, x_m: -76.27, y_m: 27.99, length_m: 1.03, width_m: 0.95, yaw_deg: 60, height_m: 1.08}
+  - {type: cylinder, x_m: 71.35, y_m: -76.16, radius_m: 0.58, height_m: 0.98}
+  - {type: box, x_m: 18.91, y_m: 45.99, length_m: 0.5, width_m: 1.43, yaw_deg: 10, height_m: 1.97}
+  - {type: box, x_m: 31.69, y_m: 75.66, length_m: 0.66, width_m: 0.92, yaw_deg: 0, height_m: 1.11}
+  - {type: box, x_m: -74.85, y_m: 89.15, length_m: 0.39, width_m: 0.82, yaw_deg: 0, height_m: 1.45}
+  - {type: box, x_m: -84.73, y_m: 9.89, length_m: 1.14, width_m: 0.61, yaw_deg: 30, height_m: 1.68}
+  - {type: overhang, x_m: -41.07, y_m: -16.26, length_m: 1.22, width_m: 0.91, yaw_deg: 10, z_min_m: 1.2, height_m: 0.36}
+  - {type: box, x_m: 8.92, y_m: -82.22, length_m: 0.96, width_m: 0.84, yaw_deg: 30, height_m: 1.37}
+  - {type: cylinder, x_m: 8.62, y_m: -71.2, radius_m: 0.45, height_m: 1.32}
+  - {type: box, x_m: -17.39, y_m: -27.42, length_m: 0.37, width_m: 0.74, yaw_deg: 0, height_m: 0.94}
+  - {type: box, x_m: -59.52, y_m: -90.3, length_m: 0.31, width_m: 1.38, yaw_deg: 60, height_m: 0.65}
+  - {type: box, x_m: -78.93, y_m: -21.66, length_m: 0.67, width_m: 0.47, yaw_deg: 20, height_m: 1.76}
+  - {type: box, x_m: -62.56, y_m: 56.63, length_m: 0.9, width_m: 0.47, yaw_deg: 0, height_m: 0.33}
+  - {type: box, x_m: 2.42, y_m: 93.59, length_m: 1.15, width_m: 0.39, yaw_deg: 20, height_m: 1.42}
+  - {type: cylinder, x_m: 66.93, y_m: 10.16, radius_m: 0.63, height_m: 0.58}
+  - {type: box, x_m: 32.03, y_m: 17.84, length_m: 1.49, width_m: 0.35, yaw_deg: 0, height_m: 1.4}
+  - {type: hole, x_m: 89.12, y_m: -40.01, length_m: 0.33, width_m: 0.51, yaw_deg: 10, depth_m: 0.38}
+  - {type: cylinder, x_m: -62.28, y_m: -43.48, radius_m: 0.72, height_m: 0.81}
+  - {type: cylinder, x_m: -95.53, y_m: -30.69, radius_m: 0.22, height_m: 1.56}
+  - {type: cylinder, x_m: -18.42, y_m: -52.06, radius_m: 0.61, height_m: 1.33}
+  - {type: box, x_m: -10.03, y_m: 88.47, length_m: 1.36, width_m: 1.28, yaw_deg: 75, height_m: 0.5}
+  - {type: box, x_m: 70.56, y_m: 51.81, length_m: 1.0, width_m: 0.89, yaw_deg: 30, height_m: 0.63}
+  - {type: hole, x_m: 82.81, y_m: 18.11, length_m: 1.11, width_m: 0.36, yaw_deg: 10, depth_m: 0.71}
+  - {type: cylinder, x_m: -60.39, y_m: 38.55, radius_m: 0.36, height_m: 1.29}
+  - {type: cylinder, x_m: 25.27, y_m: -74.57, radius_m: 0.45, height_m: 1.29}
+  - {type: box, x_m: -67.28, y_m: -74.22, length_m: 0.98, width_m: 0.47, yaw_deg: 20, height_m: 1.9}
+  - {type: cylinder, x_m: -22.18, y_m: -86.45, radius_m: 0.62, height_m: 0.79}
+  - {type: box, x_m: 79.86, y_m: -35.19, length_m: 0.87, width_m: 0.8, yaw_deg: 30, height_m: 0.88}
+  - {type: box, x_m: 22.84, y_m: 30.2, length_m: 1.01, width_m: 1.37, yaw_deg: 10, height_m: 0.82}
+  - {type: cylinder, x_m: 80.92, y_m: -50.98, radius_m: 0.71, height_m: 0.39}
+  - {type: overhang, x_m: 76.15, y_m: -32.18, length_m: 1.34, width_m: 1.49, yaw_deg: 30, z_min_m: 0.96, height_m: 0.31}
+  - {type: cylinder, x_m: 52.44, y_m: -78.18, radius_m: 0.58, height_m: 0.78}
+  - {type: box, x_m: 83.34, y_m: -58.62, length_m: 0.68, width_m: 0.88, yaw_deg: 0, height_m: 1.49}
+  - {type: box, x_m: 47.16, y_m: -59.35, length_m: 0.83, width_m: 1.33, yaw_deg: 30, height_m: 0.82}
+  - {type: box, x_m: 23.87, y_m: 57.49, length_m: 1.12, width_m: 0.65, yaw_deg: 0, height_m: 1.1}
+  - {type: box, x_m: -16.59, y_m: 86.94, length_m: 1.22, width_m: 1.08, yaw_deg: 10, height_m: 1.18}
+  - {type: box, x_m: 79.78, y_m: 21.43, length_m: 0.9, width_m: 0.35, yaw_deg: 60, height_m: 0.54}
+  - {type: hole, x_m: -73.52, y_m: -62.34, length_m: 0.73, width_m: 0.75, yaw_deg: 45, depth_m: 0.99}
+  - {type: cylinder, x_m: 38.76, y_m: -39.0, radius_m: 0.17, height_m: 1.51}
+  - {type: box, x_m: 3.7, y_m: -47.07, length_m: 1.06, width_m: 0.86, yaw_deg: 60, height_m: 0.65}
+  - {type: cylinder, x_m: 18.87, y_m: -95.12, radius_m: 0.62, height_m: 0.55}
+  - {type: cylinder, x_m: -66.39, y_m: 51.66, radius_m: 0.51, height_m: 1.98}
+  - {type: cylinder, x_m: 22.94, y_m: -49.88, radius_m: 0.45, height_m: 0.52}
+  - {type: cylinder, x_m: 66.58, y_m: -56.31, radius_m: 0.29, height_m: 1.76}
+  - {type: overhang, x_m: -23.13, y_m: -84.65, length_m: 1.14, width_m: 0.81, yaw_deg: 75, z_min_m: 1.39, height_m: 0.27}
+  - {type: box, x_m: 63.89, y_m: -32.06, length_m: 1.25, width_m: 1.39, yaw_deg: 45, height_m: 1.06}
+  - {type: hole, x_m: -45.82, y_m: -24.33, length_m: 1.24, width_m: 0.92, yaw_deg: 45, depth_m: 0.35}
+  - {type: cylinder, x_m: 26.95, y_m: 30.39, radius_m: 0.45, height_m: 1.84}
+  - {type: cylinder, x_m: 92.98, y_m: 85.43, radius_m: 0.41, height_m: 1.86}
+  - {type: box, x_m: -58.34, y_m: 16.45, length_m: 0.92, width_m: 1.07, yaw_deg: 60, height_m: 0.75}
+  - {type: cylinder, x_m: -72.23, y_m: -57.96, radius_m: 0.2, height_m: 0.61}
+  - {type: cylinder, x_m: 87.69, y_m: 3.77, radius_m: 0.28, height_m: 0.34}
+  - {type: box, x_m: -93.58, y_m: 37.67, length_m: 0.43, width_m: 1.37, yaw_deg: 20, height_m: 1.1}
+  - {type: cylinder, x_m: -17.28, y_m: -63.27, radius_m: 0.54, height_m: 0.67}
+  - {type: cylinder, x_m: 51.74, y_m: 77.4, radius_m: 0.69, height_m: 1.65}
+  - {type: cylinder, x_m: -8.71, y_m: -13.9, radius_m: 0.17, height_m: 1.06}
+  - {type: box, x_m: 53.26, y_m: 29.61, length_m: 1.39, width_m: 1.36, yaw_deg: 10, height_m: 1.63}
+  - {type: cylinder, x_m: 45.79, y_m: -3.15, radius_m: 0.75, height_m: 1.36}
+  - {type: box, x_m: 71.5, y_m: -60.51, length_m: 0.48, width_m: 0.34, yaw_deg: 0, height_m: 1.69}
+  - {type: cylinder, x_m: 40.97, y_m: -83.21, radius_m: 0.41, height_m: 1.9}
+  - {type: cylinder, x_m: -46.92, y_m: 72.24, radius_m: 0.72, height_m: 1.93}
+  - {type: cylinder, x_m: -38.25, y_m: 13.81, radius_m: 0.15, height_m: 1.17}
+  - {type: cylinder, x_m: -37.66, y_m: 75.74, radius_m: 0.32, height_m: 1.45}
+  - {type: box, x_m: 95.17, y_m: 22.88, length_m: 1.45, width_m: 1.24, yaw_deg: 0, height_m: 1.25}
+  - {type: cylinder, x_m: -14.54, y_m: 25.51, radius_m: 0.3, height_m: 0.97}
+  - {type: box, x_m: 56.13, y_m: 94.05, length_m: 0.9, width_m: 1.46, yaw_deg: 0, height_m: 0.56}
+  - {type: box, x_m: -60.12, y_m: 40.38, length_m: 1.17, width_m: 1.14, yaw_deg: 20, height_m: 1.69}
+  - {type: box, x_m: -63.01, y_m: 2.75, length_m: 1.29, width_m: 0.84, yaw_deg: 0, height_m: 1.29}
+  - {type: cylinder, x_m: -26.57, y_m: -0.97, radius_m: 0.21, height_m: 1.53}
+  - {type: cylinder, x_m: -64.38, y_m: -23.03, radius_m: 0.53, height_m: 0.99}
+  - {type: box, x_m: -52.62, y_m: 65.62, length_m: 1.16, width_m: 1.09, yaw_deg: 20, height_m: 0.44}
+  - {type: cylinder, x_m: -93.76, y_m: 54.81, radius_m: 0.7, height_m: 0.87}
+  - {type: cylinder, x_m: -96.76, y_m: -62.88, radius_m: 0.32, height_m: 1.27}
+  - {type: box, x_m: 80.79, y_m: 35.57, length_m: 1.13, width_m: 0.92, yaw_deg: 10, height_m: 0.69}
+  - {type: box, x_m: -46.08, y_m: -98.73, length_m: 0.84, width_m: 0.38, yaw_deg: 75, height_m: 0.79}
+  - {type: cylinder, x_m: -40.46, y_m: -12.87, radius_m: 0.38, height_m: 1.26}
+  - {type: hole, x_m: 91.81, y_m: -73.11, length_m: 1.27, width_m: 0.84, yaw_deg: 20, depth_m: 0.63}
+  - {type: cylinder, x_m: -20.33, y_m: 18.74, radius_m: 0.57, height_m: 1.03}
+  - {type: cylinder, x_m: -84.37, y_m: -39.7, radius_m: 0.57, height_m: 1.67}
+  - {type: cylinder, x_m: 54.82, y_m: 86.64, radius_m: 0.25, height_m: 1.87}
+  - {type: box, x_m: -49.63, y_m: 12.13, length_m: 0.85, width_m: 1.47, yaw_deg: 75, height_m: 0.37}
+  - {type: cylinder, x_m: 29.88, y_m: 30.64, radius_m: 0.38, height_m: 1.0}
+  - {type: box, x_m: 68.41, y_m: -35.63, length_m: 0.32, width_m: 0.79, yaw_deg: 60, height_m: 1.51}
+  - {type: cylinder, x_m: 38.32, y_m: -74.77, radius_m: 0.4, height_m: 0.81}
+  - {type: cylinder, x_m: -42.03, y_m: -24.24, radius_m: 0.43, height_m: 0.37}
+  - {type: hole, x_m: 35.16, y_m: 57.39, length_m: 0.68, width_m: 0.61, yaw_deg: 10, depth_m: 0.27}
+  - {type: cylinder, x_m: 67.35, y_m: 21.45, radius_m: 0.67, height_m: 0.66}
+  - {type: box, x_m: -21.48, y_m: -46.7, length_m: 0.9, width_m: 1.2, yaw_deg: 75, height_m: 1.86}
+  - {type: box, x_m: -57.14, y_m: -7.06, length_m: 0.33, width_m: 1.34, yaw_deg: 20, height_m: 0.43}
+  - {type: hole, x_m: 71.75, y_m: 49.39, length_m: 1.08, width_m: 0.94, yaw_deg: 60, depth_m: 0.5}
+  - {type: overhang, x_m: -32.86, y_m: -67.32, length_m: 1.02, width_m: 1.33, yaw_deg: 60, z_min_m: 0.85, height_m: 0.37}
+  - {type: overhang, x_m: -94.59, y_m: -66.01, length_m: 0.85, width_m: 1.18, yaw_deg: 45, z_min_m: 0.79, height_m: 0.23}
+  - {type: box, x_m: 63.68, y_m: -53.81, length_m: 0.71, width_m: 0.95, yaw_deg: 75, height_m: 1.21}
+  - {type: box, x_m: 53.66, y_m: 89.96, length_m: 0.89, width_m: 0.68, yaw_deg: 75, height_m: 0.48}
+  - {type: box, x_m: -68.23, y_m: 83.24, length_m: 0.36, width_m: 0.53, yaw_deg: 30, height_m: 1.0}
