@@ -23,6 +23,7 @@ find_package(mrpt-topography REQUIRED)
 find_package(mrpt-nav REQUIRED)
 find_package(mrpt-kinematics REQUIRED)
 find_package(mrpt-maps REQUIRED)
+find_package(mrpt-io REQUIRED)
 
 # Revision baked into provenance.json
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

@@ -27,7 +27,7 @@ void addDriveCommand(CLI::App& app, Commands& commands) {
     commands.selected = [a] {
       const world::World w = world::loadWorld(a->world);
       const sensors::RobotDescription r = sensors::loadRobot(a->robot);
-      const control::TeleopScript script = control::TeleopScript::load(a->teleop);
+      const control::TeleopScript script = control::TeleopScript::loadFile(a->teleop);
       const double duration = a->duration_s > 0 ? a->duration_s : script.lastTime_s() + 1.0;
       const auto summary = experiment::runDrive(
           w, r,

@@ -16,7 +16,8 @@ void addValidateCommand(CLI::App& app, Commands& commands) {
       int rc = 0;
       for (const std::string& f : *files) {
         try {
-          std::cout << f << ": ok: " << experiment::validateFile(f) << "\n";
+          const std::string what = experiment::validateFile(f);
+          std::cout << f << ": ok: " << what << "\n";
         } catch (const ConfigError& e) {
           std::cerr << "error: " << e.what() << "\n";
           rc = 2;

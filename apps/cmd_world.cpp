@@ -31,11 +31,11 @@ void addWorldCommand(CLI::App& app, Commands& commands) {
       }
       const world::World w = world::loadWorld(a->world);
       if (!a->octomap.empty()) {
-        exportOctomap(w, a->octomap, a->resolution_m, a->ground);
+        (void)mrpt_glue::exportOctomap(w, a->octomap, a->resolution_m, a->ground);
         std::cout << "wrote " << a->octomap << "\n";
       }
       if (!a->scene.empty()) {
-        saveMrptScene(w, a->scene);
+        mrpt_glue::saveMrptScene(w, a->scene);
         std::cout << "wrote " << a->scene << "\n";
       }
       return 0;

@@ -39,9 +39,10 @@ target_link_libraries(ibis_metrics PUBLIC ibis_core)
 ibis_module(ibis_mrpt mrpt)
 target_include_directories(ibis_mrpt PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS})
 target_link_libraries(ibis_mrpt PUBLIC ibis_sensors ibis_control
-                      PRIVATE mrpt::obs mrpt::opengl mrpt::topography mrpt::nav mrpt::kinematics
+                      PRIVATE mrpt::obs mrpt::opengl mrpt::topography mrpt::nav mrpt::kinematics mrpt::io mrpt::maps
                               ${OCTOMAP_LIBRARIES} ${BULLET_LIBRARIES})
 
 ibis_module(ibis_experiment experiment)
 target_compile_definitions(ibis_experiment PRIVATE IBIS_VERSION="${PROJECT_VERSION}" IBIS_GIT_REVISION="${IBIS_GIT_REVISION}")
-target_link_libraries(ibis_experiment PUBLIC ibis_sensors ibis_control ibis_metrics ibis_mrpt PRIVATE ibis_io yaml-cpp)
+target_link_libraries(ibis_experiment PUBLIC ibis_sensors ibis_control ibis_metrics ibis_mrpt
+                      PRIVATE ibis_io yaml-cpp mrpt::nav mrpt::io mrpt::maps mrpt::kinematics)

@@ -33,9 +33,7 @@ ExperimentSpec loadExperiment(const std::string& path) {
   if (const auto c = root.find("controller")) {
     if (c->isScalar()) {
       s.controller_file = requireExistingFile(*c);
-      const io::Node cf = io::Node::loadFile(s.controller_file);
-      cf.allowKeys({"controller"});
-      s.controller = control::parseControllerParams(cf.at("controller"));
+      s.controller = control::parseControllerParams(io::Node::loadFile(s.controller_file));
     } else {
       s.controller = control::parseControllerParams(*c);
     }
@@ -69,9 +67,12 @@ ExperimentSpec loadExperiment(const std::string& path) {
     s.op.start_mode = op->getChoice("start_mode", "semiautonomy", {"semiautonomy", "teleoperation"});
     if (const auto tf = op->find("teleop_file")) {
       s.op.teleop_file = requireExistingFile(*tf);
-      (void)control::TeleopScript::load(s.op.teleop_file);  // validate now, before any run
+      (void)control::TeleopScript::loadFile(s.op.teleop_file);  // validate now, before any run
     }
-    if (op->has("abort_t_s")) s.op.abort_t_s = op->getDouble("abort_t_s", 0.0, 0.0, 1e5);
+    if (op->has("abort_t_s")) {
+      s.op.abort_t_s = op->getDouble("abort_t_s", 0.0, 0.0, 1e5);
+      s.controller.operator_abort_t_s = s.op.abort_t_s;  // the controller latches the Aborted mode
+    }
     if (s.op.start_mode == "teleoperation" && s.op.teleop_file.empty())
       op->fail("start_mode teleoperation needs a teleop_file");
   }

@@ -81,7 +81,7 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
   const Rng run_rng = Rng(run.seed).child("run/" + run.name);
   Simulation sim(spec.world, spec.robot, spec.start, run_rng);
   std::unique_ptr<control::TeleopScript> teleop;
-  if (!spec.op.teleop_file.empty()) teleop = std::make_unique<control::TeleopScript>(control::TeleopScript::load(spec.op.teleop_file));
+  if (!spec.op.teleop_file.empty()) teleop = std::make_unique<control::TeleopScript>(control::TeleopScript::loadFile(spec.op.teleop_file));
 
   mrptnav::SimulatedClock clock(0.0);
   SimRobotInterface robot(sim, teleop.get());
@@ -89,24 +89,24 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
   nav.initialize();
 
   std::unique_ptr<TimeseriesWriter> ts;
-  std::unique_ptr<mrptnav::RawlogWriter> rawlog;
+  std::unique_ptr<mrpt_glue::RawlogWriter> rawlog;
   if (!outputs.dir.empty()) {
     std::filesystem::create_directories(outputs.dir);
     ts = std::make_unique<TimeseriesWriter>(outputs.dir + "/timeseries.csv", spec.robot.sensors);
   }
   if (!outputs.rawlog_file.empty()) {
-    rawlog = std::make_unique<mrptnav::RawlogWriter>(outputs.rawlog_file, "ibis run " + spec.name + "/" + run.name +
+    rawlog = std::make_unique<mrpt_glue::RawlogWriter>(outputs.rawlog_file, "ibis run " + spec.name + "/" + run.name +
                                                                                " seed " + std::to_string(run.seed));
   }
   if (!outputs.navlog_file.empty()) nav.enableNavlog(outputs.navlog_file);
 
   if (spec.op.start_mode == "teleoperation") nav.requestTeleoperation("experiment starts in teleoperation");
-  nav.navigateTo(spec.goal_m, metrics::kGoalTolerance_m);
+  nav.navigateTo(spec.goal_m, spec.controller.goal_reach_tolerance_m);
 
   const double dt = spec.dt_s;
   const long control_every = std::max(1L, std::lround(1.0 / (spec.controller.control_rate_hz * dt)));
   const long max_steps = std::lround(spec.t_max_s / dt);
-  metrics::IndexAccumulator acc(dt, spec.failure_t_s, metrics::kGoalTolerance_m, spec.t_max_s);
+  metrics::IndexAccumulator acc(dt, spec.failure_t_s, spec.controller.goal_reach_tolerance_m, spec.t_max_s);
   double min_clearance = std::numeric_limits<double>::infinity();
   control::Mode prev_mode = control::Mode::Semiautonomy;
   control::Behaviour prev_beh = control::Behaviour::GoToGoalAvoid;
@@ -117,20 +117,16 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
     const double t = k * dt;
     if (k % control_every == 0) {
       clock.set(t);
-      if (spec.op.abort_t_s && t >= *spec.op.abort_t_s && !result.aborted) {
-        nav.cancel();  // the operator aborts: MRPT stops the robot and goes IDLE
-        robot.stop(false);
-        result.aborted = true;
-      }
-      if (!result.aborted) nav.navigationStep();
+      nav.navigationStep();
       ++result.control_steps;
       if (nav.hasOutput()) {
         const auto& o = nav.lastOutput();
         result.behaviour_time_s[control::toString(o.behaviour)] += control_period;
-        result.mode_time_s[control::toString(result.aborted ? control::Mode::Aborted : o.mode)] += control_period;
+        result.mode_time_s[control::toString(o.mode)] += control_period;
         if (o.behaviour != prev_beh) ++result.behaviour_switches;
         if (o.mode == control::Mode::Teleoperation && prev_mode == control::Mode::Semiautonomy) ++result.handovers;
         if (o.mode == control::Mode::EmergencyStop) result.emergency_stop = true;
+        if (o.mode == control::Mode::Aborted) result.aborted = true;
         prev_beh = o.behaviour;
         prev_mode = o.mode;
         if (ts) ts->write(t, sim.truth(), o, sim.sensors(), robot.health(), sim.inContact());
@@ -141,7 +137,7 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
     min_clearance = std::min(min_clearance, sim.clearance_m());
     const double e = goalDistance();
     acc.add(metrics::RunSample{sim.time_s(), e, std::abs(sim.truth().v_mps)});
-    if (e <= metrics::kGoalTolerance_m) break;
+    if (e <= spec.controller.goal_reach_tolerance_m) break;
   }
 
   result.indices = acc.finish();

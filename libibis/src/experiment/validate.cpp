@@ -13,7 +13,7 @@ namespace ibis::experiment {
 
 std::string validateFile(const std::string& path) {
   if (std::filesystem::path(path).extension() == ".csv") {
-    const control::TeleopScript script = control::TeleopScript::load(path);
+    const control::TeleopScript script = control::TeleopScript::loadFile(path);
     return "teleoperation script: " + std::to_string(script.size()) + " commands";
   }
   const io::Node root = io::Node::loadFile(path);
@@ -32,13 +32,14 @@ std::string validateFile(const std::string& path) {
            std::to_string(r.sensors.radars.size()) + " radars, " + std::to_string(r.sensors.bumpers.size()) +
            " bumpers";
   }
-  if (root.has("controller")) {
-    (void)control::parseControllerParams(root.at("controller"));
+  if (root.has("control_rate_hz") || root.has("weights") || root.has("vfh") || root.has("water_tank") ||
+      root.has("braitenberg")) {
+    (void)control::parseControllerParams(root);
     return "controller parameters";
   }
   root.fail(
       "cannot tell what kind of ibis file this is: expected a world (obstacles/bounds), a robot "
-      "(platform/sensors), an experiment (world + robot) or controller parameters (controller)");
+      "(platform/sensors), an experiment (world + robot) or controller parameters (control_rate_hz/weights/vfh/...)");
 }
 
 }  // namespace ibis::experiment

@@ -35,6 +35,10 @@ IbisNavigator::IbisNavigator(mrpt::nav::CRobot2NavInterface& robot, const contro
   // The study's runs last up to Tmax = 100 s and may make slow progress around obstacles: the
   // MRPT "not approaching the target" alarm would abort them, so leave the verdict to the metrics.
   params_abstract_navigator.alarm_seems_not_approaching_target_timeout = 1e9;
+  // MRPT's navigators log every step at DEBUG/INFO; experiments print their own tables.
+  setMinLoggingLevel(mrpt::system::LVL_WARN);
+  robot.setMinLoggingLevel(mrpt::system::LVL_WARN);
+  m_timlog_delays.enable(false);  // its destructor would print a timing report
   fallback_frame_.scan.range_m.assign(build_.scanner.beams, build_.scanner.range_max_m);
   fallback_frame_.scan.valid.assign(build_.scanner.beams, 0);
   fallback_frame_.ranges.resize(build_.rangefinders.size());
@@ -151,7 +155,7 @@ void IbisNavigator::writeNavlogRecord(const control::ControllerInput& in, const 
   rec.cur_vel = m_curPoseVel.velGlobal;
   rec.cur_vel_local = m_curPoseVel.velLocal;
   const Vec2 g_B = in.X_WB_estimate.inverseTransformPoint(goal_W_);
-  rec.WS_targets_relative.emplace_back(g_B.x(), g_B.y());
+  rec.WS_targets_relative.emplace_back(g_B.x(), g_B.y(), 0.0);
   rec.robotShape_radius = 0.77;
   // Obstacles: the valid scanner returns, in the robot frame (planar projection).
   const auto& sc = build_.scanner;

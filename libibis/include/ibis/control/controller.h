@@ -60,7 +60,10 @@ struct ControllerOutput {
   Mode mode{Mode::Semiautonomy};
   double goal_distance_m{0.0};
   double goal_heading_error_rad{0.0};
-  double nearest_obstacle_m{0.0};
+  double nearest_obstacle_m{0.0};            ///< nearest obstacle in the path corridor (+inf: none)
+  double speed_law_mps{0.0};                  ///< V of sub-behaviour 2 (before the share split)
+  double vfh_direction_rad{0.0};              ///< VFH steering direction (body frame)
+  bool vfh_blocked{false};                    ///< VFH found no free valley
 };
 
 }  // namespace ibis::control

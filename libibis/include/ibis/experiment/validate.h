@@ -8,7 +8,7 @@ namespace ibis::experiment {
 /// ("world 'paper': 4 obstacles"). Throws ConfigError (file:line: key: message) on bad input,
 /// including a file whose kind cannot be recognised.
 /// Kinds: world (has `obstacles` or `bounds`), robot (`platform` or `sensors`),
-/// experiment (`world` and `robot`), controller parameters (`controller`), teleoperation script (*.csv).
+/// experiment (`world` and `robot`), controller parameters (`control_rate_hz`, `weights`, `vfh`, ...), teleoperation script (*.csv).
 [[nodiscard]] std::string validateFile(const std::string& path);
 
 }  // namespace ibis::experiment

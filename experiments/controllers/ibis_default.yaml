@@ -1,0 +1,85 @@
+# IBIS semiautonomy controller: the default gains (= the in-class defaults of
+# libibis/include/ibis/control/params.h; test_control checks that they agree).
+# The study (paper.md §3-4) fixes only the weights and alpha(n); everything else is a
+# reimplementation choice (paper.md §10), documented in the control headers.
+control_rate_hz: 20
+semiautonomy_speed_max_mps: 1.4     # the study's nominal run peaks at 1.34 m/s
+goal_reach_tolerance_m: 0.5         # paper: goal reached when e <= 0.5 m
+track_eff_factor: 1.4               # slip-corrected track / geometric track (skid steer)
+# operator_abort_t_s: 100           # operator aborts at this time (none by default)
+
+heading:                            # sub-behaviour 1: turn toward the goal
+  gain_per_s: 1
+  omega_max_radps: 0.8
+
+speed:                              # sub-behaviour 2: common speed V(e, d)
+  goal_slowdown_distance_m: 3
+  obstacle_stop_distance_m: 1.2     # from the body origin (front edge at 0.65 m)
+  obstacle_slowdown_distance_m: 6
+  corridor_half_width_m: 0.75       # robot half width 0.425 + margin
+  avoid_speed_share: 0.6            # share of V carried by sub-behaviours 3 and 4
+
+vfh:                                # sub-behaviour 3: modified VFH+ on the 101 beams
+  sector_width_deg: 5
+  span_deg: 90
+  robot_radius_m: 0.77              # half-diagonal of 1.3 x 0.85 m
+  safety_distance_m: 0.3
+  threshold_low: 1
+  threshold_high: 2
+  a: 1
+  b: 0.015625                       # a - b d_max^2 = 0
+  d_max_m: 8
+  wide_valley_deg: 40
+  mu1: 5
+  mu2: 2
+  mu3: 2
+  ground_tolerance_m: 0.5
+  density_stop: 6
+  narrow_speed_factor: 0.5
+  heading_gain_per_s: 1.6666666666666667   # heading.gain_per_s / weights.c3
+  omega_max_radps: 1.3333333333333335      # heading.omega_max_radps / weights.c3
+
+braitenberg:                        # sub-behaviour 4: rangefinders -> wheels (crossed inhibition)
+  ground_tolerance_m: 0.4
+  overhang_clearance_height_m: 1.05 # robot height 0.95 + 0.1
+  proximity_near_m: 0.5
+  proximity_far_m: 4
+  hole_proximity: 0.8
+  slow_gain: 1
+  turn_gain: 1.5
+  side_weight: 0.3
+  centre_bias: 0.6                  # tuned: rangefinder-only avoidance must turn off a dead-ahead obstacle
+  turn_speed_mps: 2
+  # sensors: {FR: {slow: 0.9, left: 0.6, right: 0}}   # optional per-sensor overrides
+
+weights:                            # go to goal and avoid obstacles (paper §3.4)
+  c1: 1
+  c2: 1
+  c3: 0.6
+  c4: 0.4
+
+alpha:                              # credibility alpha(n), paper §4
+  law: power                        # power | linear | power_n | table
+
+water_tank:                         # behaviour switching, paper §3.6
+  enabled: true
+  capacity_m: 3
+  k_exp: 0.5
+  leak_mps: 0.1
+  follow_capacity_factor: 2
+  leave_progress_m: 0.5
+  front_blocked_distance_m: 3
+  leave_max_bearing_deg: 90
+  leave_max_bearing_no_scanner_deg: 30   # scanner failed: only the front rangefinders look there
+  clear_check_distance_m: 5
+
+follow:                             # follow obstacle left/right
+  distance_set_m: 1.3
+  gain_rad_per_m: 0.6
+  max_angle_deg: 45
+  front_turn_distance_m: 2.5
+  front_turn_angle_deg: 60
+  search_angle_deg: 30
+  look_ahead_m: 3
+  look_behind_m: 1
+  weights: {c1: 1, c2: 0.7, c3: 0.6, c4: 0.4}

@@ -1,0 +1,77 @@
+#pragma once
+/// The IBIS semiautonomy controller (paper.md §3): combines the four sub-behaviours
+///   u_i = sum_j c_j u_ij,  i in {L, R}
+/// with the weights of the active composite behaviour (weights.h), the WaterTank switching
+/// (water_tank.h, wall_follow.h) and the modes.
+///
+/// Conventions of the sum (all speeds are commanded linear wheel speeds, m/s):
+///  - u_1 = (-omega_1 B/2, +omega_1 B/2): turning only, omega_1 = sat(K_psi * target);
+///  - u_2 = (1 - sigma) V on both sides (speed.h);
+///  - u_3 = sigma V f_3 -+ omega_3 B/2, omega_3 a correction relative to the target (vfh.h);
+///  - u_4 = sigma V f_4 - crossed inhibitions (braitenberg.h);
+///  B = track_eff_factor * track_m. In the open, with nominal weights, sum = (V_cap, V_cap) when
+///  the goal is ahead; the turning terms steer at the VFH direction (c3 K3 = K_psi).
+/// Each wheel is then limited to +-semiautonomy_speed_max_mps, scaling both wheels together so the
+/// turn is kept.
+///
+/// Modes (checked in this order every step):
+///  - EmergencyStop: latched on any bumper contact, in every mode; command 0;
+///  - Aborted: latched when t >= operator_abort_t_s (if set); command 0;
+///  - GoalReached: latched when the goal distance <= goal_reach_tolerance_m; command 0;
+///  - Teleoperation (requestTeleoperation()): command = input.operator_command;
+///  - Semiautonomy (default).
+/// step() does not allocate after construction (buffers are sized from the robot build).
+#include <string>
+#include <vector>
+
+#include "ibis/control/braitenberg.h"
+#include "ibis/control/controller.h"
+#include "ibis/control/params.h"
+#include "ibis/control/vfh.h"
+#include "ibis/control/wall_follow.h"
+#include "ibis/control/water_tank.h"
+
+namespace ibis::control {
+
+class IbisController {
+ public:
+  /// robot_build: the robot's known sensor layout; track_m: geometric wheel track.
+  IbisController(const ControllerParams& params, const SensorSuiteSpec& robot_build, double track_m);
+
+  ControllerOutput step(const ControllerInput& input);
+  /// Back to the initial state (semiautonomy, empty tank, no VFH history, no latched mode).
+  void reset();
+
+  /// Hands control to the operator (e.g. a GPS fault). Ignored in a latched mode.
+  void requestTeleoperation(const std::string& reason);
+  /// Returns control to the semiautonomy (tank emptied, VFH history cleared). Ignored in a latched mode.
+  void requestSemiautonomy();
+
+  [[nodiscard]] Mode mode() const { return mode_; }
+  [[nodiscard]] Behaviour behaviour() const { return tank_.behaviour(); }
+  [[nodiscard]] const std::string& teleoperationReason() const { return teleop_reason_; }
+  [[nodiscard]] const ControllerParams& params() const { return params_; }
+  [[nodiscard]] double trackEff() const { return track_eff_m_; }
+  [[nodiscard]] const Vfh& vfh() const { return vfh_; }
+  [[nodiscard]] const Braitenberg& braitenberg() const { return braitenberg_; }
+  /// Obstacle points (body frame) used in the last semiautonomy step.
+  [[nodiscard]] const std::vector<Vec2>& obstaclePoints() const { return points_; }
+
+ private:
+  [[nodiscard]] bool latched() const;
+  [[nodiscard]] bool bearingClear(double bearing_rad, double goal_distance_m, bool scanner_ok) const;
+
+  ControllerParams params_;
+  SensorSuiteSpec build_;
+  double track_eff_m_;
+  Vfh vfh_;
+  Braitenberg braitenberg_;
+  WaterTank tank_;
+  std::vector<Vec2> points_;
+  Mode mode_{Mode::Semiautonomy};
+  std::string teleop_reason_;
+  bool has_last_t_{false};
+  double last_t_s_{0.0};
+};
+
+}  // namespace ibis::control

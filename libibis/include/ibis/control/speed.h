@@ -1,0 +1,34 @@
+#pragma once
+/// Sub-behaviour 2: the common speed (paper.md §3.2). The speed law
+///   V = V_cap * g(e) * h(d),  g = clip(e / goal_slowdown, 0, 1),
+///   h = clip((d - stop) / (slowdown - stop), 0, 1)   (h = 1 when nothing is in range)
+/// gives the full cap far from the goal with no obstacle in sensor range, and ramps down near the
+/// goal and near obstacles. d is the nearest obstacle in the robot's path corridor (scanner
+/// obstacle beams and rangefinder hazards), measured along x_B from the body origin.
+///
+/// Speed convention of the weighted sum u_i = sum_j c_j u_ij (see ibis_controller.h): the forward
+/// speed V is shared between sub-behaviour 2 and the avoidance sub-behaviours,
+///   u_L2 = u_R2 = (1 - sigma) V,  forward parts of u_3, u_4 = sigma V f_3, sigma V f_4,
+/// with sigma = avoid_speed_share and f_j in [0, 1] their own clearance factors. With the nominal
+/// weights (c2 = 1, c3 + c4 = 1) and a clear field the sum is V = V_cap; a failed sensor lowers
+/// c3 + c4 and so the top speed, as the study intends.
+#include <cstddef>
+
+#include "ibis/control/controller.h"
+#include "ibis/control/params.h"
+
+namespace ibis::control {
+
+[[nodiscard]] double goalSpeedFactor(double goal_distance_m, const SpeedParams& p);
+/// nearest_obstacle_m = +inf when nothing is seen.
+[[nodiscard]] double obstacleSpeedFactor(double nearest_obstacle_m, const SpeedParams& p);
+/// V in [0, v_cap].
+[[nodiscard]] double speedLaw(double goal_distance_m, double nearest_obstacle_m, double v_cap_mps,
+                              const SpeedParams& p);
+/// u_L2 = u_R2 = (1 - sigma) V.
+[[nodiscard]] WheelSpeeds speedWheels(double v_mps, const SpeedParams& p);
+
+/// Nearest obstacle ahead in the corridor |y_B| <= half_width, x_B > 0: min x_B (+inf if none).
+[[nodiscard]] double nearestInCorridor(const Vec2* points_B, std::size_t n, double half_width_m);
+
+}  // namespace ibis::control

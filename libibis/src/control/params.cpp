@@ -1,0 +1,318 @@
+#include "ibis/control/params.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "ibis/io/yaml.h"
+
+namespace ibis::control {
+namespace {
+
+constexpr double kInf = io::Node::kInf;
+
+/// Optional number in (0, hi].
+double positive(const io::Node& n, const std::string& key, double def, double hi = kInf) {
+  const double v = n.getPositive(key, def);
+  if (v > hi) n.at(key).fail("must be <= " + std::to_string(hi) + ", got " + std::to_string(v));
+  return v;
+}
+
+/// Optional angle in degrees in (0, hi_deg].
+double positiveAngle(const io::Node& n, const std::string& key_deg, double def_rad, double hi_deg) {
+  const double v = n.getAngleDeg(key_deg, def_rad, 0.0, hi_deg);
+  if (!(v > 0.0)) n.at(key_deg).fail("must be > 0");
+  return v;
+}
+
+WeightSet parseWeights(const io::Node& n, const WeightSet& def) {
+  n.allowKeys({"c1", "c2", "c3", "c4"});
+  WeightSet w;
+  w.c1 = n.getDouble("c1", def.c1, 0.0, 2.0);
+  w.c2 = n.getDouble("c2", def.c2, 0.0, 2.0);
+  w.c3 = n.getDouble("c3", def.c3, 0.0, 2.0);
+  w.c4 = n.getDouble("c4", def.c4, 0.0, 2.0);
+  return w;
+}
+
+void parseHeading(const io::Node& n, HeadingParams& p) {
+  n.allowKeys({"gain_per_s", "omega_max_radps"});
+  p.gain_per_s = positive(n, "gain_per_s", p.gain_per_s, 100.0);
+  p.omega_max_radps = positive(n, "omega_max_radps", p.omega_max_radps, 20.0);
+}
+
+void parseSpeed(const io::Node& n, SpeedParams& p) {
+  n.allowKeys({"goal_slowdown_distance_m", "obstacle_stop_distance_m", "obstacle_slowdown_distance_m",
+               "corridor_half_width_m", "avoid_speed_share"});
+  p.goal_slowdown_distance_m = positive(n, "goal_slowdown_distance_m", p.goal_slowdown_distance_m, 100.0);
+  p.obstacle_stop_distance_m = n.getDouble("obstacle_stop_distance_m", p.obstacle_stop_distance_m, 0.0, 100.0);
+  p.obstacle_slowdown_distance_m =
+      n.getDouble("obstacle_slowdown_distance_m", p.obstacle_slowdown_distance_m, 0.0, 100.0);
+  if (!(p.obstacle_slowdown_distance_m > p.obstacle_stop_distance_m))
+    (n.has("obstacle_slowdown_distance_m") ? n.at("obstacle_slowdown_distance_m") : n)
+        .fail("obstacle_slowdown_distance_m must be > obstacle_stop_distance_m");
+  p.corridor_half_width_m = positive(n, "corridor_half_width_m", p.corridor_half_width_m, 10.0);
+  p.avoid_speed_share = n.getDouble("avoid_speed_share", p.avoid_speed_share, 0.0, 1.0);
+}
+
+void parseVfh(const io::Node& n, VfhParams& p) {
+  n.allowKeys({"sector_width_deg", "span_deg", "robot_radius_m", "safety_distance_m", "threshold_low",
+               "threshold_high", "a", "b", "d_max_m", "wide_valley_deg", "mu1", "mu2", "mu3",
+               "ground_tolerance_m", "density_stop", "narrow_speed_factor", "heading_gain_per_s",
+               "omega_max_radps"});
+  p.sector_width_rad = positiveAngle(n, "sector_width_deg", p.sector_width_rad, 30.0);
+  p.span_rad = positiveAngle(n, "span_deg", p.span_rad, 180.0);
+  const double sectors = 2.0 * p.span_rad / p.sector_width_rad;
+  if (std::fabs(sectors - std::round(sectors)) > 1e-6)
+    (n.has("span_deg") ? n.at("span_deg") : n.at("sector_width_deg"))
+        .fail("2 * span_deg must be a whole multiple of sector_width_deg");
+  p.robot_radius_m = positive(n, "robot_radius_m", p.robot_radius_m, 10.0);
+  p.safety_distance_m = n.getDouble("safety_distance_m", p.safety_distance_m, 0.0, 10.0);
+  p.threshold_low = n.getDouble("threshold_low", p.threshold_low, 0.0);
+  p.threshold_high = n.getDouble("threshold_high", p.threshold_high, 0.0);
+  if (p.threshold_high < p.threshold_low)
+    (n.has("threshold_high") ? n.at("threshold_high") : n.at("threshold_low"))
+        .fail("threshold_high must be >= threshold_low");
+  p.a = positive(n, "a", p.a);
+  p.b = n.getDouble("b", p.b, 0.0);
+  p.d_max_m = positive(n, "d_max_m", p.d_max_m, 80.0);
+  p.wide_valley_rad = positiveAngle(n, "wide_valley_deg", p.wide_valley_rad, 180.0);
+  p.mu1 = n.getDouble("mu1", p.mu1, 0.0);
+  p.mu2 = n.getDouble("mu2", p.mu2, 0.0);
+  p.mu3 = n.getDouble("mu3", p.mu3, 0.0);
+  if (!(p.mu1 > p.mu2 + p.mu3))
+    (n.has("mu1") ? n.at("mu1") : n).fail("goal seeking needs mu1 > mu2 + mu3 (VFH+)");
+  p.ground_tolerance_m = n.getDouble("ground_tolerance_m", p.ground_tolerance_m, 0.0, 10.0);
+  p.density_stop = positive(n, "density_stop", p.density_stop);
+  p.narrow_speed_factor = n.getDouble("narrow_speed_factor", p.narrow_speed_factor, 0.0, 1.0);
+  p.heading_gain_per_s = positive(n, "heading_gain_per_s", p.heading_gain_per_s, 100.0);
+  p.omega_max_radps = positive(n, "omega_max_radps", p.omega_max_radps, 20.0);
+}
+
+void parseBraitenberg(const io::Node& n, BraitenbergParams& p) {
+  n.allowKeys({"ground_tolerance_m", "overhang_clearance_height_m", "proximity_near_m", "proximity_far_m",
+               "hole_proximity", "slow_gain", "turn_gain", "side_weight", "centre_bias", "turn_speed_mps",
+               "sensors"});
+  p.ground_tolerance_m = n.getDouble("ground_tolerance_m", p.ground_tolerance_m, 0.0, 10.0);
+  p.overhang_clearance_height_m = positive(n, "overhang_clearance_height_m", p.overhang_clearance_height_m, 10.0);
+  p.proximity_near_m = n.getDouble("proximity_near_m", p.proximity_near_m, 0.0, 100.0);
+  p.proximity_far_m = n.getDouble("proximity_far_m", p.proximity_far_m, 0.0, 100.0);
+  if (!(p.proximity_far_m > p.proximity_near_m))
+    (n.has("proximity_far_m") ? n.at("proximity_far_m") : n).fail("proximity_far_m must be > proximity_near_m");
+  p.hole_proximity = n.getDouble("hole_proximity", p.hole_proximity, 0.0, 1.0);
+  p.slow_gain = n.getDouble("slow_gain", p.slow_gain, 0.0, 10.0);
+  p.turn_gain = n.getDouble("turn_gain", p.turn_gain, 0.0, 10.0);
+  p.side_weight = n.getDouble("side_weight", p.side_weight, 0.0, 1.0);
+  p.centre_bias = n.getDouble("centre_bias", p.centre_bias, 0.0, 10.0);
+  p.turn_speed_mps = n.getDouble("turn_speed_mps", p.turn_speed_mps, 0.0, 10.0);
+  if (auto s = n.find("sensors")) {
+    s->expectMap();
+    p.sensors.clear();
+    for (const std::string& name : s->keys()) {
+      const io::Node w = s->at(name);
+      w.allowKeys({"slow", "left", "right"});
+      BraitenbergSensorWeights bw;
+      bw.name = name;
+      bw.slow = w.getDouble("slow", 0.0, -10.0, 10.0);
+      bw.left = w.getDouble("left", 0.0, -10.0, 10.0);
+      bw.right = w.getDouble("right", 0.0, -10.0, 10.0);
+      bw.where = w.where();
+      p.sensors.push_back(bw);
+    }
+  }
+}
+
+void parseAlpha(const io::Node& n, AlphaLaw& a) {
+  n.allowKeys({"law", "table"});
+  const std::string law = n.getChoice("law", toString(a.kind), {"power", "linear", "power_n", "table"});
+  if (law == "power") a.kind = AlphaLaw::Kind::Power;
+  if (law == "linear") a.kind = AlphaLaw::Kind::Linear;
+  if (law == "power_n") a.kind = AlphaLaw::Kind::PowerN;
+  if (law == "table") a.kind = AlphaLaw::Kind::Table;
+  if (a.kind == AlphaLaw::Kind::Table) {
+    const io::Node t = n.at("table");  // required with law: table
+    const std::vector<double> v = t.asDoubles();
+    if (v.size() != a.table.size()) t.fail("needs exactly 8 values (alpha for n = 0..7), got " + std::to_string(v.size()));
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (v[i] < 0.0 || v[i] > 1.0) t[i].fail("alpha must be in [0, 1]");
+      a.table[i] = v[i];
+    }
+  } else if (n.has("table")) {
+    n.at("table").fail("table is only used with law: table");
+  }
+}
+
+void parseWaterTank(const io::Node& n, WaterTankParams& p) {
+  n.allowKeys({"enabled", "capacity_m", "k_exp", "leak_mps", "follow_capacity_factor", "leave_progress_m",
+               "front_blocked_distance_m", "leave_max_bearing_deg", "leave_max_bearing_no_scanner_deg",
+               "clear_check_distance_m"});
+  p.enabled = n.getBool("enabled", p.enabled);
+  p.capacity_m = positive(n, "capacity_m", p.capacity_m);
+  p.k_exp = n.getDouble("k_exp", p.k_exp, 0.0, 2.0);
+  p.leak_mps = n.getDouble("leak_mps", p.leak_mps, 0.0, 10.0);
+  p.follow_capacity_factor = n.getDouble("follow_capacity_factor", p.follow_capacity_factor, 1.0, 100.0);
+  p.leave_progress_m = n.getDouble("leave_progress_m", p.leave_progress_m, 0.0, 100.0);
+  p.front_blocked_distance_m = positive(n, "front_blocked_distance_m", p.front_blocked_distance_m, 100.0);
+  p.leave_max_bearing_rad = positiveAngle(n, "leave_max_bearing_deg", p.leave_max_bearing_rad, 180.0);
+  p.leave_max_bearing_no_scanner_rad =
+      positiveAngle(n, "leave_max_bearing_no_scanner_deg", p.leave_max_bearing_no_scanner_rad, 180.0);
+  p.clear_check_distance_m = positive(n, "clear_check_distance_m", p.clear_check_distance_m, 100.0);
+}
+
+void parseFollow(const io::Node& n, FollowParams& p) {
+  n.allowKeys({"distance_set_m", "gain_rad_per_m", "max_angle_deg", "front_turn_distance_m",
+               "front_turn_angle_deg", "search_angle_deg", "look_ahead_m", "look_behind_m", "weights"});
+  p.distance_set_m = positive(n, "distance_set_m", p.distance_set_m, 20.0);
+  p.gain_rad_per_m = positive(n, "gain_rad_per_m", p.gain_rad_per_m, 100.0);
+  p.max_angle_rad = positiveAngle(n, "max_angle_deg", p.max_angle_rad, 90.0);
+  p.front_turn_distance_m = positive(n, "front_turn_distance_m", p.front_turn_distance_m, 50.0);
+  p.front_turn_angle_rad = positiveAngle(n, "front_turn_angle_deg", p.front_turn_angle_rad, 90.0);
+  p.search_angle_rad = n.getAngleDeg("search_angle_deg", p.search_angle_rad, 0.0, 90.0);
+  p.look_ahead_m = positive(n, "look_ahead_m", p.look_ahead_m, 50.0);
+  p.look_behind_m = n.getDouble("look_behind_m", p.look_behind_m, 0.0, 50.0);
+  if (auto w = n.find("weights")) p.weights = parseWeights(*w, p.weights);
+}
+
+// --- writing back
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+std::string deg(double rad) { return num(rad2deg(rad)); }
+
+void writeWeights(std::ostringstream& os, const char* indent, const WeightSet& w) {
+  os << indent << "c1: " << num(w.c1) << "\n"
+     << indent << "c2: " << num(w.c2) << "\n"
+     << indent << "c3: " << num(w.c3) << "\n"
+     << indent << "c4: " << num(w.c4) << "\n";
+}
+
+}  // namespace
+
+const char* toString(AlphaLaw::Kind k) {
+  switch (k) {
+    case AlphaLaw::Kind::Power: return "power";
+    case AlphaLaw::Kind::Linear: return "linear";
+    case AlphaLaw::Kind::PowerN: return "power_n";
+    case AlphaLaw::Kind::Table: return "table";
+  }
+  return "?";
+}
+
+ControllerParams parseControllerParams(const io::Node& n) {
+  n.allowKeys({"control_rate_hz", "semiautonomy_speed_max_mps", "goal_reach_tolerance_m", "track_eff_factor",
+               "operator_abort_t_s", "heading", "speed", "vfh", "braitenberg", "weights", "alpha", "water_tank",
+               "follow"});
+  ControllerParams p;
+  p.control_rate_hz = positive(n, "control_rate_hz", p.control_rate_hz, 1000.0);
+  p.semiautonomy_speed_max_mps = positive(n, "semiautonomy_speed_max_mps", p.semiautonomy_speed_max_mps, 10.0);
+  p.goal_reach_tolerance_m = positive(n, "goal_reach_tolerance_m", p.goal_reach_tolerance_m, 100.0);
+  p.track_eff_factor = n.getDouble("track_eff_factor", p.track_eff_factor, 1.0, 5.0);
+  if (n.has("operator_abort_t_s")) p.operator_abort_t_s = positive(n, "operator_abort_t_s", 1.0);
+  if (auto c = n.find("heading")) parseHeading(*c, p.heading);
+  if (auto c = n.find("speed")) parseSpeed(*c, p.speed);
+  if (auto c = n.find("vfh")) parseVfh(*c, p.vfh);
+  if (auto c = n.find("braitenberg")) parseBraitenberg(*c, p.braitenberg);
+  if (auto c = n.find("weights")) p.weights = parseWeights(*c, p.weights);
+  if (auto c = n.find("alpha")) parseAlpha(*c, p.alpha);
+  if (auto c = n.find("water_tank")) parseWaterTank(*c, p.water_tank);
+  if (auto c = n.find("follow")) parseFollow(*c, p.follow);
+  return p;
+}
+
+ControllerParams loadControllerParams(const std::string& path) {
+  return parseControllerParams(io::Node::loadFile(path));
+}
+
+std::string toYaml(const ControllerParams& p) {
+  std::ostringstream os;
+  os << "control_rate_hz: " << num(p.control_rate_hz) << "\n"
+     << "semiautonomy_speed_max_mps: " << num(p.semiautonomy_speed_max_mps) << "\n"
+     << "goal_reach_tolerance_m: " << num(p.goal_reach_tolerance_m) << "\n"
+     << "track_eff_factor: " << num(p.track_eff_factor) << "\n";
+  if (p.operator_abort_t_s) os << "operator_abort_t_s: " << num(*p.operator_abort_t_s) << "\n";
+  os << "heading:\n"
+     << "  gain_per_s: " << num(p.heading.gain_per_s) << "\n"
+     << "  omega_max_radps: " << num(p.heading.omega_max_radps) << "\n";
+  const SpeedParams& s = p.speed;
+  os << "speed:\n"
+     << "  goal_slowdown_distance_m: " << num(s.goal_slowdown_distance_m) << "\n"
+     << "  obstacle_stop_distance_m: " << num(s.obstacle_stop_distance_m) << "\n"
+     << "  obstacle_slowdown_distance_m: " << num(s.obstacle_slowdown_distance_m) << "\n"
+     << "  corridor_half_width_m: " << num(s.corridor_half_width_m) << "\n"
+     << "  avoid_speed_share: " << num(s.avoid_speed_share) << "\n";
+  const VfhParams& v = p.vfh;
+  os << "vfh:\n"
+     << "  sector_width_deg: " << deg(v.sector_width_rad) << "\n"
+     << "  span_deg: " << deg(v.span_rad) << "\n"
+     << "  robot_radius_m: " << num(v.robot_radius_m) << "\n"
+     << "  safety_distance_m: " << num(v.safety_distance_m) << "\n"
+     << "  threshold_low: " << num(v.threshold_low) << "\n"
+     << "  threshold_high: " << num(v.threshold_high) << "\n"
+     << "  a: " << num(v.a) << "\n"
+     << "  b: " << num(v.b) << "\n"
+     << "  d_max_m: " << num(v.d_max_m) << "\n"
+     << "  wide_valley_deg: " << deg(v.wide_valley_rad) << "\n"
+     << "  mu1: " << num(v.mu1) << "\n"
+     << "  mu2: " << num(v.mu2) << "\n"
+     << "  mu3: " << num(v.mu3) << "\n"
+     << "  ground_tolerance_m: " << num(v.ground_tolerance_m) << "\n"
+     << "  density_stop: " << num(v.density_stop) << "\n"
+     << "  narrow_speed_factor: " << num(v.narrow_speed_factor) << "\n"
+     << "  heading_gain_per_s: " << num(v.heading_gain_per_s) << "\n"
+     << "  omega_max_radps: " << num(v.omega_max_radps) << "\n";
+  const BraitenbergParams& b = p.braitenberg;
+  os << "braitenberg:\n"
+     << "  ground_tolerance_m: " << num(b.ground_tolerance_m) << "\n"
+     << "  overhang_clearance_height_m: " << num(b.overhang_clearance_height_m) << "\n"
+     << "  proximity_near_m: " << num(b.proximity_near_m) << "\n"
+     << "  proximity_far_m: " << num(b.proximity_far_m) << "\n"
+     << "  hole_proximity: " << num(b.hole_proximity) << "\n"
+     << "  slow_gain: " << num(b.slow_gain) << "\n"
+     << "  turn_gain: " << num(b.turn_gain) << "\n"
+     << "  side_weight: " << num(b.side_weight) << "\n"
+     << "  centre_bias: " << num(b.centre_bias) << "\n"
+     << "  turn_speed_mps: " << num(b.turn_speed_mps) << "\n";
+  if (!b.sensors.empty()) {
+    os << "  sensors:\n";
+    for (const auto& w : b.sensors)
+      os << "    \"" << w.name << "\": {slow: " << num(w.slow) << ", left: " << num(w.left)
+         << ", right: " << num(w.right) << "}\n";
+  }
+  os << "weights:\n";
+  writeWeights(os, "  ", p.weights);
+  os << "alpha:\n  law: " << toString(p.alpha.kind) << "\n";
+  if (p.alpha.kind == AlphaLaw::Kind::Table) {
+    os << "  table: [";
+    for (std::size_t i = 0; i < p.alpha.table.size(); ++i) os << (i ? ", " : "") << num(p.alpha.table[i]);
+    os << "]\n";
+  }
+  const WaterTankParams& w = p.water_tank;
+  os << "water_tank:\n"
+     << "  enabled: " << (w.enabled ? "true" : "false") << "\n"
+     << "  capacity_m: " << num(w.capacity_m) << "\n"
+     << "  k_exp: " << num(w.k_exp) << "\n"
+     << "  leak_mps: " << num(w.leak_mps) << "\n"
+     << "  follow_capacity_factor: " << num(w.follow_capacity_factor) << "\n"
+     << "  leave_progress_m: " << num(w.leave_progress_m) << "\n"
+     << "  front_blocked_distance_m: " << num(w.front_blocked_distance_m) << "\n"
+     << "  leave_max_bearing_deg: " << deg(w.leave_max_bearing_rad) << "\n"
+     << "  leave_max_bearing_no_scanner_deg: " << deg(w.leave_max_bearing_no_scanner_rad) << "\n"
+     << "  clear_check_distance_m: " << num(w.clear_check_distance_m) << "\n";
+  const FollowParams& f = p.follow;
+  os << "follow:\n"
+     << "  distance_set_m: " << num(f.distance_set_m) << "\n"
+     << "  gain_rad_per_m: " << num(f.gain_rad_per_m) << "\n"
+     << "  max_angle_deg: " << deg(f.max_angle_rad) << "\n"
+     << "  front_turn_distance_m: " << num(f.front_turn_distance_m) << "\n"
+     << "  front_turn_angle_deg: " << deg(f.front_turn_angle_rad) << "\n"
+     << "  search_angle_deg: " << deg(f.search_angle_rad) << "\n"
+     << "  look_ahead_m: " << num(f.look_ahead_m) << "\n"
+     << "  look_behind_m: " << num(f.look_behind_m) << "\n"
+     << "  weights:\n";
+  writeWeights(os, "    ", f.weights);
+  return os.str();
+}
+
+}  // namespace ibis::control

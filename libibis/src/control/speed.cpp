@@ -1,0 +1,35 @@
+#include "ibis/control/speed.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ibis::control {
+
+double goalSpeedFactor(double e_m, const SpeedParams& p) {
+  return std::clamp(e_m / p.goal_slowdown_distance_m, 0.0, 1.0);
+}
+
+double obstacleSpeedFactor(double d_m, const SpeedParams& p) {
+  if (!std::isfinite(d_m)) return 1.0;
+  return std::clamp((d_m - p.obstacle_stop_distance_m) / (p.obstacle_slowdown_distance_m - p.obstacle_stop_distance_m),
+                    0.0, 1.0);
+}
+
+double speedLaw(double e_m, double d_m, double v_cap_mps, const SpeedParams& p) {
+  return v_cap_mps * goalSpeedFactor(e_m, p) * obstacleSpeedFactor(d_m, p);
+}
+
+WheelSpeeds speedWheels(double v_mps, const SpeedParams& p) {
+  const double u = (1.0 - p.avoid_speed_share) * v_mps;
+  return {u, u};
+}
+
+double nearestInCorridor(const Vec2* pts, std::size_t n, double half_width_m) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i)
+    if (pts[i].x() > 0.0 && std::fabs(pts[i].y()) <= half_width_m) best = std::min(best, pts[i].x());
+  return best;
+}
+
+}  // namespace ibis::control

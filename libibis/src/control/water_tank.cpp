@@ -1,0 +1,57 @@
+#include "ibis/control/water_tank.h"
+
+#include <algorithm>
+
+namespace ibis::control {
+
+Behaviour WaterTank::select(const Situation& s) {
+  if (!s.obstacle_ahead) return Behaviour::GoToGoalAvoid;
+  return s.goal_bearing_rad <= 0.0 ? Behaviour::FollowObstacleLeft : Behaviour::FollowObstacleRight;
+}
+
+double WaterTank::capacity() const {
+  return params_.capacity_m * (behaviour_ == Behaviour::GoToGoalAvoid ? 1.0 : params_.follow_capacity_factor);
+}
+
+void WaterTank::reset() {
+  level_ = 0.0;
+  behaviour_ = Behaviour::GoToGoalAvoid;
+  has_prev_ = false;
+  prev_e_m_ = e_switch_m_ = 0.0;
+  switched_ = false;
+}
+
+void WaterTank::setBehaviour(Behaviour b, double e_m) {
+  switched_ = b != behaviour_;
+  behaviour_ = b;
+  level_ = 0.0;
+  e_switch_m_ = e_m;
+}
+
+Behaviour WaterTank::update(double e_m, double v_ref_mps, double dt_s, const Situation& s) {
+  switched_ = false;
+  if (!has_prev_) {
+    has_prev_ = true;
+    prev_e_m_ = e_m;
+    e_switch_m_ = e_m;
+    return behaviour_;
+  }
+  const double progress = prev_e_m_ - e_m;
+  prev_e_m_ = e_m;
+  const double expected = params_.k_exp * v_ref_mps * dt_s;
+  level_ = std::max(0.0, level_ + std::max(0.0, expected - progress) - params_.leak_mps * dt_s);
+  if (!params_.enabled) return behaviour_;
+
+  if (behaviour_ != Behaviour::GoToGoalAvoid && s.goal_bearing_clear &&
+      e_m < e_switch_m_ - params_.leave_progress_m) {
+    setBehaviour(Behaviour::GoToGoalAvoid, e_m);
+    return behaviour_;
+  }
+  if (level_ >= capacity()) {
+    const Behaviour next = behaviour_ == Behaviour::GoToGoalAvoid ? select(s) : Behaviour::GoToGoalAvoid;
+    setBehaviour(next, e_m);  // empties the tank even when the behaviour stays
+  }
+  return behaviour_;
+}
+
+}  // namespace ibis::control

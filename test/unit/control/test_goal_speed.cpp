@@ -1,0 +1,53 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "ibis/control/goal_heading.h"
+#include "ibis/control/speed.h"
+
+using namespace ibis;
+using namespace ibis::control;
+
+TEST(GoalHeading, BearingErrorIsWrappedAndSigned) {
+  EXPECT_NEAR(goalHeadingError(Pose2{0, 0, 0}, Vec2(10, 10)), kPi / 4, 1e-12);
+  EXPECT_NEAR(goalHeadingError(Pose2{0, 0, kPi / 2}, Vec2(-10, 0)), kPi / 2, 1e-12);  // goal on the left
+  EXPECT_NEAR(goalHeadingError(Pose2{1, 1, 0}, Vec2(1, -5)), -kPi / 2, 1e-12);        // goal on the right
+  // yaw 3.0, bearing -3.0: the short way is +0.283 rad, not -6.0
+  EXPECT_NEAR(goalHeadingError(Pose2{0, 0, 3.0}, Vec2(std::cos(-3.0), std::sin(-3.0))), 2 * kPi - 6.0, 1e-12);
+}
+
+TEST(GoalHeading, GoalToTheLeftMakesTheRightWheelFaster) {
+  HeadingParams p;  // K = 1 /s, omega_max 0.8
+  const double B = 0.98;
+  const WheelSpeeds u = goalHeadingWheels(0.3, p, B);
+  EXPECT_GT(u.right_mps, u.left_mps);
+  EXPECT_NEAR(u.right_mps, 0.5 * 1.0 * 0.3 * B, 1e-12);
+  EXPECT_NEAR(u.left_mps, -u.right_mps, 1e-12);  // no forward part
+  const WheelSpeeds r = goalHeadingWheels(-0.2, p, B);
+  EXPECT_GT(r.left_mps, r.right_mps);
+  const WheelSpeeds sat = goalHeadingWheels(2.0, p, B);  // saturates at omega_max
+  EXPECT_NEAR(sat.right_mps - sat.left_mps, 0.8 * B, 1e-12);
+}
+
+TEST(Speed, FullInTheOpenReducedNearGoalAndObstacles) {
+  SpeedParams p;  // goal slowdown 3 m, obstacle stop 1.2 m / slowdown 6 m
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_DOUBLE_EQ(speedLaw(20.0, inf, 1.4, p), 1.4);
+  EXPECT_DOUBLE_EQ(speedLaw(20.0, 7.0, 1.4, p), 1.4);            // obstacle beyond the slowdown distance
+  EXPECT_NEAR(speedLaw(1.5, inf, 1.4, p), 0.7, 1e-12);           // 1.5 / 3
+  EXPECT_NEAR(speedLaw(20.0, 3.6, 1.4, p), 0.7, 1e-12);          // (3.6 - 1.2) / 4.8
+  EXPECT_NEAR(speedLaw(1.5, 3.6, 1.4, p), 0.35, 1e-12);          // both
+  EXPECT_DOUBLE_EQ(speedLaw(20.0, 1.0, 1.4, p), 0.0);            // inside the stop distance
+  EXPECT_GT(speedLaw(0.5, inf, 1.4, p), 0.0);                    // still moving at the reach radius
+  const WheelSpeeds u = speedWheels(1.4, p);
+  EXPECT_NEAR(u.left_mps, 0.4 * 1.4, 1e-12);  // (1 - sigma) V, sigma = 0.6
+  EXPECT_DOUBLE_EQ(u.left_mps, u.right_mps);
+}
+
+TEST(Speed, NearestObstacleOnlyInThePathCorridor) {
+  const Vec2 pts[] = {{3.0, 0.5}, {2.0, 1.0}, {-1.0, 0.0}, {5.0, -0.7}, {1.5, -0.76}};
+  EXPECT_DOUBLE_EQ(nearestInCorridor(pts, 5, 0.75), 3.0);
+  EXPECT_TRUE(std::isinf(nearestInCorridor(pts, 0, 0.75)));
+  EXPECT_DOUBLE_EQ(nearestInCorridor(pts, 5, 1.0), 1.5);
+}
