@@ -29,8 +29,13 @@ void Simulation::step(const robot::WheelCommand& cmd, double dt_s) {
     platform_.setState(blocked);
     platform_.brake();
     if (!in_contact_) ++collisions_;
+    in_contact_ = true;
+  } else if (in_contact_) {
+    // The undone step leaves the body a few mm short; creeping back must not count as a new
+    // collision, so the episode ends only once the body is clearly away.
+    constexpr double kRelease_m = 0.02;
+    in_contact_ = contact_.clearance(platform_.state().X_WB, footprint_, kRelease_m) < kRelease_m;
   }
-  in_contact_ = contact;
   suite_.sample(platform_.state(), platform_.state().t_s, frame_);
 }
 

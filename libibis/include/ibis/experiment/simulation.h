@@ -31,6 +31,7 @@ class Simulation {
   [[nodiscard]] const robot::PlatformState& truth() const { return platform_.state(); }
   [[nodiscard]] const SensorFrame& sensors() const { return frame_; }
   [[nodiscard]] int collisions() const { return collisions_; }
+  /// True from a blocked step until the body is 2 cm clear again (one contact episode).
   [[nodiscard]] bool inContact() const { return in_contact_; }
   /// Exact 2D clearance from the body to the nearest obstacle now.
   [[nodiscard]] double clearance_m(double search_radius_m = 20.0) const;
