@@ -15,6 +15,18 @@ std::string requireExistingFile(const io::Node& n) {
   return p;
 }
 
+ReferenceIndices parseReference(const io::Node& ref) {
+  static const std::vector<std::string> kKeys = {"E_m2s", "S_mps", "s_m", "T_s", "vmax_mps", "vmean_mps"};
+  std::vector<std::string> allowed = kKeys;
+  allowed.push_back("source");
+  ref.allowKeys(allowed);
+  ReferenceIndices r;
+  r.source = ref.getString("source", "reference");
+  for (const auto& k : kKeys)
+    if (ref.has(k)) r.values[k] = ref.getDouble(k, 0.0, 0.0, 1e9);
+  return r;
+}
+
 }  // namespace
 
 ExperimentSpec loadExperiment(const std::string& path) {
@@ -77,17 +89,7 @@ ExperimentSpec loadExperiment(const std::string& path) {
       op->fail("start_mode teleoperation needs a teleop_file");
   }
 
-  if (const auto ref = root.find("reference")) {
-    static const std::vector<std::string> kKeys = {"E_m2s", "S_mps", "s_m", "T_s", "vmax_mps", "vmean_mps"};
-    std::vector<std::string> allowed = kKeys;
-    allowed.push_back("source");
-    ref->allowKeys(allowed);
-    ReferenceIndices r;
-    r.source = ref->getString("source", "reference");
-    for (const auto& k : kKeys)
-      if (ref->has(k)) r.values[k] = ref->getDouble(k, 0.0, 0.0, 1e9);
-    s.reference = r;
-  }
+  if (const auto ref = root.find("reference")) s.reference = parseReference(*ref);
 
   const io::Node runs = root.at("runs");
   runs.expectSequence();
@@ -95,10 +97,12 @@ ExperimentSpec loadExperiment(const std::string& path) {
   std::set<std::string> names;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const io::Node r = runs[i];
-    r.allowKeys({"name", "seed"});
+    r.allowKeys({"name", "seed", "reference"});
     RunSpec rs;
     rs.name = r.getString("name", "run" + std::to_string(i));
     rs.seed = static_cast<std::uint64_t>(r.getInt("seed", 1, 0));
+    if (const auto ref = r.find("reference")) rs.reference = parseReference(*ref);
+    else rs.reference = s.reference;
     if (!names.insert(rs.name).second) r.at("name").fail("duplicate run name '" + rs.name + "'");
     s.runs.push_back(rs);
   }

@@ -178,64 +178,103 @@ std::string summaryJson(const RunResult& r) {
   return j.dump(2);
 }
 
+namespace {
+
+/// The six indices of the study in table order, with their summary.json keys.
+struct IndexColumn {
+  const char* key;
+  const char* header;
+  int width;
+  int precision;
+  double (*get)(const metrics::QualityIndices&);
+};
+const IndexColumn kIndexColumns[] = {
+    {"E_m2s", "E[m2s]", 10, 0, [](const metrics::QualityIndices& q) { return q.E_m2s; }},
+    {"S_mps", "S[m/s]", 9, 3, [](const metrics::QualityIndices& q) { return q.S_mps; }},
+    {"s_m", "s[m]", 8, 1, [](const metrics::QualityIndices& q) { return q.s_m; }},
+    {"T_s", "T[s]", 8, 1, [](const metrics::QualityIndices& q) { return q.T_s; }},
+    {"vmax_mps", "vmax[m/s]", 11, 2, [](const metrics::QualityIndices& q) { return q.vmax_mps; }},
+    {"vmean_mps", "vmean[m/s]", 11, 3, [](const metrics::QualityIndices& q) { return q.vmean_mps; }},
+};
+
+double referenceValue(const std::optional<ReferenceIndices>& ref, const char* key) {
+  if (!ref) return std::nan("");
+  const auto it = ref->values.find(key);
+  return it == ref->values.end() ? std::nan("") : it->second;
+}
+
+}  // namespace
+
 std::string formatResultsTable(const ExperimentSpec& spec, const std::vector<RunResult>& results) {
   std::ostringstream os;
-  auto num = [&os](double v, int w, int prec) {
-    if (std::isfinite(v))
-      os << std::setw(w) << std::fixed << std::setprecision(prec) << v;
-    else
+  auto cell = [&os](double v, int w, int prec) {
+    if (std::isnan(v))
+      os << std::setw(w) << "-";
+    else if (!std::isfinite(v))
       os << std::setw(w) << "inf";
+    else
+      os << std::setw(w) << std::fixed << std::setprecision(prec) << v;
   };
-  os << std::left << std::setw(14) << "run" << std::right << std::setw(10) << "E[m2s]" << std::setw(9) << "S[m/s]"
-     << std::setw(8) << "s[m]" << std::setw(8) << "T[s]" << std::setw(11) << "vmax[m/s]" << std::setw(11)
-     << "vmean[m/s]" << std::setw(9) << "reached" << std::setw(11) << "collisions" << std::setw(14)
-     << "min_clear[m]" << "\n";
-  os << std::string(105, '-') << "\n";
+  auto referenceOf = [&spec](const std::string& run_name) -> std::optional<ReferenceIndices> {
+    for (const RunSpec& r : spec.runs)
+      if (r.name == run_name) return r.reference;
+    return std::nullopt;
+  };
+
+  os << std::left << std::setw(22) << "run" << std::right;
+  for (const auto& c : kIndexColumns) os << std::setw(c.width) << c.header;
+  os << std::setw(9) << "reached" << std::setw(11) << "collisions" << std::setw(14) << "min_clear[m]" << "\n";
+  os << std::string(113, '-') << "\n";
   for (const RunResult& r : results) {
-    os << std::left << std::setw(14) << r.name << std::right;
-    num(r.indices.E_m2s, 10, 0);
-    num(r.indices.S_mps, 9, 3);
-    num(r.indices.s_m, 8, 1);
-    num(r.indices.T_s, 8, 1);
-    num(r.indices.vmax_mps, 11, 2);
-    num(r.indices.vmean_mps, 11, 3);
+    os << std::left << std::setw(22) << r.name << std::right;
+    for (const auto& c : kIndexColumns) cell(c.get(r.indices), c.width, c.precision);
     os << std::setw(9) << (r.indices.reached ? "yes" : "no") << std::setw(11) << r.collisions;
-    num(r.min_clearance_m, 14, 2);
+    cell(r.min_clearance_m, 14, 2);
+    os << "\n";
+    const auto ref = referenceOf(r.name);
+    if (!ref) continue;
+    os << std::left << std::setw(22) << ("  " + ref->source).substr(0, 21) << std::right;
+    for (const auto& c : kIndexColumns) cell(referenceValue(ref, c.key), c.width, c.precision);
+    os << "\n" << std::left << std::setw(22) << "  difference" << std::right;
+    for (const auto& c : kIndexColumns) {
+      const double ours = c.get(r.indices), theirs = referenceValue(ref, c.key);
+      std::ostringstream d;
+      if (std::isfinite(ours) && std::isfinite(theirs) && theirs != 0.0)
+        d << std::showpos << std::fixed << std::setprecision(1) << 100.0 * (ours - theirs) / theirs << "%";
+      else
+        d << "-";
+      os << std::setw(c.width) << d.str();
+    }
     os << "\n";
   }
-  if (spec.reference && !results.empty()) {
-    const auto& ref = spec.reference->values;
-    auto refv = [&ref](const char* k) {
-      const auto it = ref.find(k);
-      return it == ref.end() ? std::nan("") : it->second;
-    };
-    os << std::left << std::setw(14) << spec.reference->source.substr(0, 13) << std::right;
-    num(refv("E_m2s"), 10, 0);
-    num(refv("S_mps"), 9, 3);
-    num(refv("s_m"), 8, 1);
-    num(refv("T_s"), 8, 1);
-    num(refv("vmax_mps"), 11, 2);
-    num(refv("vmean_mps"), 11, 3);
-    os << "\n";
-    const metrics::QualityIndices& q = results.front().indices;
-    // Relative difference of the first run against the reference, in the column of each index.
-    auto rel = [&](double ours, const char* key, int width) {
-      const double r = refv(key);
-      std::ostringstream cell;
-      if (std::isfinite(ours) && std::isfinite(r) && r != 0.0)
-        cell << std::showpos << std::fixed << std::setprecision(1) << 100.0 * (ours - r) / r << "%";
-      else
-        cell << "-";
-      os << std::setw(width) << cell.str();
-    };
-    os << std::left << std::setw(14) << "difference" << std::right;
-    rel(q.E_m2s, "E_m2s", 10);
-    rel(q.S_mps, "S_mps", 9);
-    rel(q.s_m, "s_m", 8);
-    rel(q.T_s, "T_s", 8);
-    rel(q.vmax_mps, "vmax_mps", 11);
-    rel(q.vmean_mps, "vmean_mps", 11);
-    os << "   (first run vs " << spec.reference->source << ")\n";
+
+  // Do the runs order like the study's? For each index and each pair of runs that both have a
+  // reference, compare the sign of (run i - run j) with the sign of (reference i - reference j).
+  std::vector<std::size_t> with_ref;
+  for (std::size_t i = 0; i < results.size(); ++i)
+    if (referenceOf(results[i].name)) with_ref.push_back(i);
+  if (with_ref.size() >= 2) {
+    int total_match = 0, total = 0;
+    os << "\nordering vs the reference (pairs of runs whose index order matches):";
+    for (const auto& c : kIndexColumns) {
+      int match = 0, n = 0;
+      for (std::size_t a = 0; a < with_ref.size(); ++a) {
+        for (std::size_t b = a + 1; b < with_ref.size(); ++b) {
+          const RunResult& ra = results[with_ref[a]];
+          const RunResult& rb = results[with_ref[b]];
+          const double oa = c.get(ra.indices), ob = c.get(rb.indices);
+          const double ta = referenceValue(referenceOf(ra.name), c.key), tb = referenceValue(referenceOf(rb.name), c.key);
+          if (std::isnan(ta) || std::isnan(tb)) continue;
+          ++n;
+          const int sign_ours = (oa > ob) - (oa < ob), sign_ref = (ta > tb) - (ta < tb);
+          match += sign_ours == sign_ref ? 1 : 0;
+        }
+      }
+      os << "  " << c.key << " " << match << "/" << n;
+      total_match += match;
+      total += n;
+    }
+    os << "\n  total: " << total_match << " of " << total << " pairwise orderings match\n";
   }
   return os.str();
 }

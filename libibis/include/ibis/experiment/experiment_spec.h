@@ -12,7 +12,7 @@
 ///   dt_s: 0.01                             # simulation step (physics; sensors and controller run at their own rates)
 ///   operator: {start_mode: semiautonomy, teleop_file: drive.csv, abort_t_s: 60}   # all optional
 ///   reference: {source: "Table 1", E_m2s: 8533, S_mps: 0.284, s_m: 28.2, T_s: 38.8, vmax_mps: 1.34, vmean_mps: 0.726}
-///   runs: [{name: sim1, seed: 1}]
+///   runs: [{name: sim1, seed: 1, reference: {...}}]    # a run may carry its own reference
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -25,21 +25,22 @@
 
 namespace ibis::experiment {
 
+/// Index values a run is compared against (e.g. the study's Table 1).
+struct ReferenceIndices {
+  std::string source;
+  std::map<std::string, double> values;  ///< keys as in summary.json: E_m2s, S_mps, s_m, T_s, vmax_mps, vmean_mps
+};
+
 struct RunSpec {
   std::string name;
   std::uint64_t seed{1};
+  std::optional<ReferenceIndices> reference;  ///< run-level, else the experiment's
 };
 
 struct OperatorSpec {
   std::string start_mode{"semiautonomy"};  ///< semiautonomy | teleoperation
   std::string teleop_file;                 ///< CSV t_s,left_mps,right_mps (resolved path), optional
   std::optional<double> abort_t_s;         ///< the operator aborts the run at this time
-};
-
-/// Index values a run is compared against (e.g. the study's Table 1).
-struct ReferenceIndices {
-  std::string source;
-  std::map<std::string, double> values;  ///< keys as in summary.json: E_m2s, S_mps, s_m, T_s, vmax_mps, vmean_mps
 };
 
 struct ExperimentSpec {
