@@ -9,6 +9,8 @@ void registerCommands(CLI::App& app, Commands& commands) {
   addWorldCommand(app, commands);
   addDriveCommand(app, commands);
   addRunCommand(app, commands);
+  addPlanCommand(app, commands);
+  addSweepCommand(app, commands);
 }
 
 }  // namespace ibis::apps

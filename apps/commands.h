@@ -20,5 +20,7 @@ void addValidateCommand(CLI::App& app, Commands& commands);
 void addWorldCommand(CLI::App& app, Commands& commands);
 void addDriveCommand(CLI::App& app, Commands& commands);
 void addRunCommand(CLI::App& app, Commands& commands);
+void addPlanCommand(CLI::App& app, Commands& commands);
+void addSweepCommand(CLI::App& app, Commands& commands);
 
 }  // namespace ibis::apps

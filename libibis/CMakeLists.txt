@@ -31,6 +31,21 @@ target_link_libraries(ibis_sensors PUBLIC ibis_world ibis_robot PRIVATE ibis_io 
 ibis_module(ibis_control control)
 target_link_libraries(ibis_control PUBLIC ibis_core PRIVATE ibis_io)
 
+# Fault vocabulary, injector (between the ideal sensors and the controller), detection scoring.
+ibis_module(ibis_faults faults)
+target_link_libraries(ibis_faults PUBLIC ibis_core ibis_sensors PRIVATE ibis_io)
+
+# GPS/INS EKF (mrpt::bayes), GPS integrity monitor, operator models, localisation metrics.
+ibis_module(ibis_localisation localisation)
+target_link_libraries(ibis_localisation PUBLIC ibis_core ibis_sensors ibis_control
+                      PRIVATE ibis_io mrpt::bayes mrpt::topography)
+
+# OMPL reference planners, the exact optimum (visibility graph) and plan reports. OMPL headers stay
+# inside libibis/src/planning.
+ibis_module(ibis_planning planning)
+target_include_directories(ibis_planning PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(ibis_planning PUBLIC ibis_world PRIVATE ${OMPL_LIBRARIES} ibis_io)
+
 ibis_module(ibis_metrics metrics)
 target_link_libraries(ibis_metrics PUBLIC ibis_core)
 
@@ -44,5 +59,5 @@ target_link_libraries(ibis_mrpt PUBLIC ibis_sensors ibis_control
 
 ibis_module(ibis_experiment experiment)
 target_compile_definitions(ibis_experiment PRIVATE IBIS_VERSION="${PROJECT_VERSION}" IBIS_GIT_REVISION="${IBIS_GIT_REVISION}")
-target_link_libraries(ibis_experiment PUBLIC ibis_sensors ibis_control ibis_metrics ibis_mrpt
+target_link_libraries(ibis_experiment PUBLIC ibis_sensors ibis_control ibis_metrics ibis_mrpt ibis_faults
                       PRIVATE ibis_io yaml-cpp mrpt::nav mrpt::io mrpt::maps mrpt::kinematics)

@@ -32,7 +32,7 @@ ReferenceIndices parseReference(const io::Node& ref) {
 ExperimentSpec loadExperiment(const std::string& path) {
   const io::Node root = io::Node::loadFile(path);
   root.allowKeys({"name", "description", "world", "robot", "controller", "start", "goal", "t_max_s", "dt_s",
-                  "failure_t_s", "operator", "reference", "runs"});
+                  "failure_t_s", "faults", "operator", "reference", "runs"});
   ExperimentSpec s;
   s.source_file = path;
   s.name = root.getString("name", std::filesystem::path(path).stem().string());
@@ -68,7 +68,8 @@ ExperimentSpec loadExperiment(const std::string& path) {
   }
   s.t_max_s = root.getDouble("t_max_s", 100.0, 0.1, 1e5);
   s.dt_s = root.getDouble("dt_s", 0.01, 1e-4, 0.1);
-  s.failure_t_s = root.getDouble("failure_t_s", 0.0, 0.0, s.t_max_s);
+  if (root.has("failure_t_s")) s.failure_t_s = root.getDouble("failure_t_s", 0.0, 0.0, s.t_max_s);
+  if (const auto f = root.find("faults")) s.faults = faults::parseFaults(*f, s.robot.sensors);
   const double control_period_s = 1.0 / s.controller.control_rate_hz;
   if (control_period_s + 1e-12 < s.dt_s)
     root.fail("dt_s (" + std::to_string(s.dt_s) + " s) is longer than the control period (" +
@@ -97,12 +98,17 @@ ExperimentSpec loadExperiment(const std::string& path) {
   std::set<std::string> names;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const io::Node r = runs[i];
-    r.allowKeys({"name", "seed", "reference"});
+    r.allowKeys({"name", "seed", "reference", "faults"});
     RunSpec rs;
     rs.name = r.getString("name", "run" + std::to_string(i));
     rs.seed = static_cast<std::uint64_t>(r.getInt("seed", 1, 0));
     if (const auto ref = r.find("reference")) rs.reference = parseReference(*ref);
     else rs.reference = s.reference;
+    rs.faults = s.faults;
+    if (const auto f = r.find("faults")) {
+      const auto own = faults::parseFaults(*f, s.robot.sensors);
+      rs.faults.insert(rs.faults.end(), own.begin(), own.end());
+    }
     if (!names.insert(rs.name).second) r.at("name").fail("duplicate run name '" + rs.name + "'");
     s.runs.push_back(rs);
   }

@@ -35,7 +35,8 @@ std::string provenanceJson(const ExperimentSpec& spec, const RunSpec& run, const
   j["goal"] = {{"x_m", spec.goal_m.x()}, {"y_m", spec.goal_m.y()}};
   j["t_max_s"] = spec.t_max_s;
   j["dt_s"] = spec.dt_s;
-  j["failure_t_s"] = spec.failure_t_s;
+  j["failure_t_s"] = spec.failure_t_s ? nlohmann::ordered_json(*spec.failure_t_s) : nlohmann::ordered_json(nullptr);
+  j["faults"] = faults::toYaml(run.faults);
   j["operator"] = {{"start_mode", spec.op.start_mode}, {"teleop_file", spec.op.teleop_file},
                    {"abort_t_s", spec.op.abort_t_s ? nlohmann::ordered_json(*spec.op.abort_t_s) : nlohmann::ordered_json(nullptr)}};
   return j.dump(2);

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "ibis/control/teleop_script.h"
+#include "ibis/faults/fault_injector.h"
 #include "ibis/experiment/provenance.h"
 #include "ibis/experiment/simulation.h"
 #include "ibis/mrpt/ibis_navigator.h"
@@ -48,10 +49,10 @@ class TimeseriesWriter {
     out_ << ",u_L_mps,u_R_mps,wheel_L_mps,wheel_R_mps,c1,c2,c3,c4,water_tank,behaviour,mode";
     for (const auto& b : beams_) out_ << ",scan_" << b.first << "_m";
     for (const auto& r : spec.rangefinders) out_ << ",rf_" << r.name << "_m";
-    out_ << ",bumper_contact,body_contact,scanner_failed,rangefinders_failed\n";
+    out_ << ",bumper_contact,body_contact,scanner_failed,rangefinders_failed,faults_active\n";
   }
   void write(double t_s, const robot::PlatformState& truth, const control::ControllerOutput& o, const SensorFrame& f,
-             const control::SensorHealth& h, bool body_contact) {
+             std::uint64_t faults_active_mask, bool body_contact) {
     out_ << t_s << ',' << truth.X_WB.x_m << ',' << truth.X_WB.y_m << ',' << truth.X_WB.yaw_rad << ',' << truth.v_mps
          << ',' << o.goal_distance_m << ',' << o.goal_heading_error_rad << ',' << o.nearest_obstacle_m;
     for (int j = 0; j < 4; ++j) out_ << ',' << o.sub_behaviour[j].left_mps << ',' << o.sub_behaviour[j].right_mps;
@@ -63,13 +64,20 @@ class TimeseriesWriter {
     for (const auto& r : f.ranges) out_ << ',' << (r.echo ? r.range_m : std::nan(""));
     bool bumper = false;
     for (const auto& b : f.bumpers) bumper = bumper || b.contact;
-    out_ << ',' << bumper << ',' << body_contact << ',' << h.scanner_failed << ',' << h.failedRangefinders() << '\n';
+    out_ << ',' << bumper << ',' << body_contact << ',' << o.health.scanner_failed << ',' << o.health.failed_rangefinders
+         << ',' << __builtin_popcountll(faults_active_mask) << '\n';
   }
 
  private:
   std::ofstream out_;
   std::vector<std::pair<std::string, int>> beams_;
 };
+
+std::vector<bool> detectedRangefinders(const control::HealthSummary& h, std::size_t n) {
+  std::vector<bool> out(n);
+  for (std::size_t k = 0; k < n; ++k) out[k] = h.rangefinderFailed(static_cast<int>(k));
+  return out;
+}
 
 }  // namespace
 
@@ -83,8 +91,24 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
   std::unique_ptr<control::TeleopScript> teleop;
   if (!spec.op.teleop_file.empty()) teleop = std::make_unique<control::TeleopScript>(control::TeleopScript::loadFile(spec.op.teleop_file));
 
+  // Faults sit between the ideal sensors and the controller: the navigator only sees `delivered`.
+  faults::FaultInjector injector(run.faults, spec.robot.sensors, spec.world.origin, run_rng);
+  SensorFrame delivered = sim.sensors();
+  injector.apply(sim.sensors(), 0.0, delivered);
+  const auto& det = spec.controller.detection;
+  faults::DetectionScorer scorer(run.faults, spec.robot.sensors,
+                                 faults::DetectorThresholds{det.silence_timeout_periods, det.silence_margin_s,
+                                                            det.scanner_sentinel_fraction});
+  double failure_t_s = 0.0;
+  if (spec.failure_t_s) {
+    failure_t_s = *spec.failure_t_s;
+  } else if (!run.faults.empty()) {
+    failure_t_s = run.faults.front().onset_s;
+    for (const auto& f : run.faults) failure_t_s = std::min(failure_t_s, f.onset_s);
+  }
+
   mrptnav::SimulatedClock clock(0.0);
-  SimRobotInterface robot(sim, teleop.get());
+  SimRobotInterface robot(sim, delivered, teleop.get());
   mrptnav::IbisNavigator nav(robot, spec.controller, spec.robot.sensors, spec.robot.platform.track_m);
   nav.initialize();
 
@@ -106,7 +130,7 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
   const double dt = spec.dt_s;
   const long control_every = std::max(1L, std::lround(1.0 / (spec.controller.control_rate_hz * dt)));
   const long max_steps = std::lround(spec.t_max_s / dt);
-  metrics::IndexAccumulator acc(dt, spec.failure_t_s, spec.controller.goal_reach_tolerance_m, spec.t_max_s);
+  metrics::IndexAccumulator acc(dt, failure_t_s, spec.controller.goal_reach_tolerance_m, spec.t_max_s);
   double min_clearance = std::numeric_limits<double>::infinity();
   control::Mode prev_mode = control::Mode::Semiautonomy;
   control::Behaviour prev_beh = control::Behaviour::GoToGoalAvoid;
@@ -129,11 +153,13 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
         if (o.mode == control::Mode::Aborted) result.aborted = true;
         prev_beh = o.behaviour;
         prev_mode = o.mode;
-        if (ts) ts->write(t, sim.truth(), o, sim.sensors(), robot.health(), sim.inContact());
+        scorer.step(t, o.health.scanner_failed, detectedRangefinders(o.health, spec.robot.sensors.rangefinders.size()));
+        if (ts) ts->write(t, sim.truth(), o, delivered, injector.activeMask(t), sim.inContact());
       }
     }
-    if (rawlog) rawlog->writeFrame(sim.sensors(), spec.robot.sensors, sim.truth().X_WB, t);
+    if (rawlog) rawlog->writeFrame(delivered, spec.robot.sensors, sim.truth().X_WB, t);
     sim.step(robot.command(), dt);
+    injector.apply(sim.sensors(), sim.time_s(), delivered);
     min_clearance = std::min(min_clearance, sim.clearance_m());
     const double e = goalDistance();
     acc.add(metrics::RunSample{sim.time_s(), e, std::abs(sim.truth().v_mps)});
@@ -145,6 +171,7 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
   result.min_clearance_m = min_clearance;
   result.duration_s = sim.time_s();
   result.final_goal_distance_m = goalDistance();
+  result.detection = scorer.finish();
 
   if (!outputs.dir.empty()) {
     std::ofstream(outputs.dir + "/summary.json") << summaryJson(result) << "\n";
@@ -175,6 +202,15 @@ std::string summaryJson(const RunResult& r) {
   j["behaviour_time_s"] = r.behaviour_time_s;
   j["mode_time_s"] = r.mode_time_s;
   j["control_steps"] = r.control_steps;
+  const auto& d = r.detection;
+  j["faults_injected"] = d.faults_injected;
+  j["detection"] = {{"detectable", d.detectable},
+                    {"detected", d.detected},
+                    {"missed_detections", d.missed},
+                    {"false_alarms", d.false_alarms},
+                    {"undetectable_by_design", d.undetectable_by_design},
+                    {"latency_mean_s", finiteOrNull(d.latency_mean_s)},
+                    {"latency_max_s", finiteOrNull(d.latency_max_s)}};
   return j.dump(2);
 }
 

@@ -17,8 +17,9 @@ namespace ibis::experiment {
 /// at getCurrentPoseAndSpeeds.
 class SimRobotInterface final : public mrpt::nav::CRobot2NavInterface, public mrptnav::IbisSensorSource {
  public:
-  SimRobotInterface(Simulation& sim, const control::TeleopScript* teleop)
-      : sim_(sim), teleop_(teleop), track_m_(sim.robot().platform.track_m) {
+  /// `delivered` is the frame the controller sees (after fault injection); it must outlive this.
+  SimRobotInterface(Simulation& sim, const SensorFrame& delivered, const control::TeleopScript* teleop)
+      : sim_(sim), delivered_(delivered), teleop_(teleop), track_m_(sim.robot().platform.track_m) {
     health_.rangefinder_failed.assign(sim.robot().sensors.rangefinders.size(), false);
   }
 
@@ -30,7 +31,7 @@ class SimRobotInterface final : public mrpt::nav::CRobot2NavInterface, public mr
     vel_global = mrpt::math::TTwist2D(std::cos(s.X_WB.yaw_rad) * s.v_mps, std::sin(s.X_WB.yaw_rad) * s.v_mps,
                                       s.omega_radps);
     timestamp = mrpt::Clock::now();  // simulated clock (mrptnav::SimulatedClock)
-    const Pose2& o = sim_.sensors().odometry.X_OB;
+    const Pose2& o = delivered_.odometry.X_OB;
     odometry = mrpt::math::TPose2D(o.x_m, o.y_m, o.yaw_rad);
     frame_id = "map";
     return true;
@@ -53,7 +54,7 @@ class SimRobotInterface final : public mrpt::nav::CRobot2NavInterface, public mr
   bool senseObstacles(mrpt::maps::CSimplePointsMap& obstacles, mrpt::system::TTimeStamp& timestamp) override {
     obstacles.clear();
     const auto& sc = sim_.robot().sensors.scanner;
-    const auto& scan = sim_.sensors().scan;
+    const auto& scan = delivered_.scan;
     for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
       if (!scan.valid[i]) continue;
       const double a = sc.mount.yaw_rad + sc.beamAngle(static_cast<int>(i));
@@ -68,7 +69,7 @@ class SimRobotInterface final : public mrpt::nav::CRobot2NavInterface, public mr
   void resetNavigationTimer() override { nav_t0_s_ = sim_.time_s(); }
 
   // --- IbisSensorSource
-  const SensorFrame& ibisSensors() override { return sim_.sensors(); }
+  const SensorFrame& ibisSensors() override { return delivered_; }
   control::SensorHealth ibisSensorHealth() override { return health_; }
   control::WheelSpeeds operatorCommand() override {
     return teleop_ ? teleop_->commandAt(sim_.time_s()) : control::WheelSpeeds{};
@@ -79,6 +80,7 @@ class SimRobotInterface final : public mrpt::nav::CRobot2NavInterface, public mr
 
  private:
   Simulation& sim_;
+  const SensorFrame& delivered_;
   const control::TeleopScript* teleop_;
   double track_m_;
   double nav_t0_s_{0.0};

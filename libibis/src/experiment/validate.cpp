@@ -5,6 +5,7 @@
 #include "ibis/control/params.h"
 #include "ibis/control/teleop_script.h"
 #include "ibis/experiment/experiment_spec.h"
+#include "ibis/experiment/sweep.h"
 #include "ibis/io/yaml.h"
 #include "ibis/sensors/robot_file.h"
 #include "ibis/world/world.h"
@@ -18,6 +19,10 @@ std::string validateFile(const std::string& path) {
   }
   const io::Node root = io::Node::loadFile(path);
   root.expectMap();
+  if (root.has("factors") && root.has("experiment")) {
+    const SweepSpec spec = loadSweep(path);
+    return "sweep '" + spec.name + "': " + std::to_string(spec.episodes.size()) + " episodes";
+  }
   if (root.has("world") && root.has("robot")) {
     const ExperimentSpec spec = loadExperiment(path);
     return "experiment '" + spec.name + "': " + std::to_string(spec.runs.size()) + " run(s)";

@@ -10,6 +10,7 @@
 ///   goal: {x_m: 25.5, y_m: 0}              # optional: default from the world
 ///   t_max_s: 100                           # the study's Tmax
 ///   dt_s: 0.01                             # simulation step (physics; sensors and controller run at their own rates)
+///   faults: [{sensor: FR, type: comm_error, onset_s: 1.0}]   # optional, for every run (ibis/faults/fault_spec.h)
 ///   operator: {start_mode: semiautonomy, teleop_file: drive.csv, abort_t_s: 60}   # all optional
 ///   reference: {source: "Table 1", E_m2s: 8533, S_mps: 0.284, s_m: 28.2, T_s: 38.8, vmax_mps: 1.34, vmean_mps: 0.726}
 ///   runs: [{name: sim1, seed: 1, reference: {...}}]    # a run may carry its own reference
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "ibis/control/params.h"
+#include "ibis/faults/fault_spec.h"
 #include "ibis/sensors/robot_file.h"
 #include "ibis/world/world.h"
 
@@ -35,6 +37,7 @@ struct RunSpec {
   std::string name;
   std::uint64_t seed{1};
   std::optional<ReferenceIndices> reference;  ///< run-level, else the experiment's
+  std::vector<faults::FaultSpec> faults;      ///< the experiment's faults followed by the run's own
 };
 
 struct OperatorSpec {
@@ -54,7 +57,9 @@ struct ExperimentSpec {
   Vec2 goal_m{0.0, 0.0};
   double t_max_s{100.0};
   double dt_s{0.01};
-  double failure_t_s{0.0};  ///< start of the vmax window (the study's t0); 0 without a failure
+  /// Start of the vmax window (the study's t0). Unset: the earliest fault onset of the run, 0 without one.
+  std::optional<double> failure_t_s;
+  std::vector<faults::FaultSpec> faults;  ///< `faults:` of the experiment (every run gets them)
   OperatorSpec op;
   std::optional<ReferenceIndices> reference;
   std::vector<RunSpec> runs;

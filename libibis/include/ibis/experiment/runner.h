@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ibis/experiment/experiment_spec.h"
+#include "ibis/faults/detection_scoring.h"
 #include "ibis/metrics/indices.h"
 
 namespace ibis::experiment {
@@ -34,6 +35,7 @@ struct RunResult {
   bool emergency_stop{false};
   bool aborted{false};
   long control_steps{0};
+  faults::DetectionScore detection;  ///< failure detection against the injected faults
 };
 
 /// Runs one run of `spec`. Deterministic: the same (spec, run) gives the same bytes in every file.
