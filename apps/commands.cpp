@@ -11,6 +11,7 @@ void registerCommands(CLI::App& app, Commands& commands) {
   addRunCommand(app, commands);
   addPlanCommand(app, commands);
   addSweepCommand(app, commands);
+  addCompareCommand(app, commands);
 }
 
 }  // namespace ibis::apps

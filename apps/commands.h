@@ -22,5 +22,6 @@ void addDriveCommand(CLI::App& app, Commands& commands);
 void addRunCommand(CLI::App& app, Commands& commands);
 void addPlanCommand(CLI::App& app, Commands& commands);
 void addSweepCommand(CLI::App& app, Commands& commands);
+void addCompareCommand(CLI::App& app, Commands& commands);
 
 }  // namespace ibis::apps

@@ -23,8 +23,11 @@ ibis_unit_tests(world ibis_world ibis_io)
 ibis_unit_tests(robot ibis_robot ibis_io)
 ibis_unit_tests(sensors ibis_sensors ibis_io mrpt::topography)
 ibis_unit_tests(control ibis_control ibis_io)
+ibis_unit_tests(faults ibis_faults ibis_control ibis_io)
 ibis_unit_tests(metrics ibis_metrics)
+ibis_unit_tests(planning ibis_planning ibis_robot ibis_control ibis_io)
 ibis_unit_tests(mrpt ibis_mrpt ibis_io mrpt::obs mrpt::opengl mrpt::nav mrpt::topography ${OCTOMAP_LIBRARIES} ${BULLET_LIBRARIES})
+ibis_unit_tests(localisation ibis_localisation ibis_sensors ibis_robot ibis_io mrpt::bayes)
 ibis_unit_tests(experiment ibis_experiment ibis_io mrpt::nav)
 
 # Command-line tests (exit codes, error messages) live in test/cli/*.sh
@@ -40,7 +43,7 @@ if(benchmark_FOUND)
   foreach(b ${bench_srcs})
     get_filename_component(n ${b} NAME_WE)
     add_executable(${n} ${b})
-    target_link_libraries(${n} PRIVATE ibis_experiment ibis_io benchmark::benchmark mrpt::nav mrpt::opengl
+    target_link_libraries(${n} PRIVATE ibis_experiment ibis_planning ibis_io benchmark::benchmark mrpt::nav mrpt::opengl
                           ${BULLET_LIBRARIES})
     target_include_directories(${n} PRIVATE ${BULLET_INCLUDE_DIRS})
     target_compile_definitions(${n} PRIVATE IBIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -128,8 +128,8 @@ class QuietReactiveNav : public mrpt::nav::CReactiveNavigationSystem {
 
 // The .ini with the robot's limits and shape prepended as @define lines (its header names them).
 std::string reactiveConfig(const robot::PlatformParams& p, const std::string& cache_dir) {
-  std::ifstream in(kSrc + "/test/data/mrpt/reactive2d-ibis.ini");
-  if (!in) throw std::runtime_error("cannot read test/data/mrpt/reactive2d-ibis.ini");
+  std::ifstream in(kSrc + "/experiments/baselines/reactive2d-ibis.ini");
+  if (!in) throw std::runtime_error("cannot read experiments/baselines/reactive2d-ibis.ini");
   std::stringstream body;
   body << in.rdbuf();
   const double hx = 0.5 * p.length_m, hy = 0.5 * p.width_m;

@@ -9,6 +9,9 @@
 #include "ibis/control/weights.h"
 
 namespace ibis::control {
+namespace {
+constexpr std::size_t kMemoryCapacity = 256;
+}
 
 IbisController::IbisController(const ControllerParams& params, const SensorSuiteSpec& robot_build, double track_m)
     : params_(params),
@@ -16,9 +19,15 @@ IbisController::IbisController(const ControllerParams& params, const SensorSuite
       track_eff_m_(params.track_eff_factor * track_m),
       vfh_(params.vfh, robot_build.scanner),
       braitenberg_(params.braitenberg, robot_build.rangefinders),
-      tank_(params.water_tank) {
+      tank_(params.water_tank),
+      detector_(params.detection, robot_build) {
   IBIS_CHECK(track_m > 0.0, "track must be > 0");
-  points_.reserve(static_cast<std::size_t>(robot_build.scanner.beams) + robot_build.rangefinders.size());
+  IBIS_CHECK(robot_build.rangefinders.size() <= 64, "at most 64 rangefinders (HealthSummary bits)");
+  health_.rangefinder_failed.assign(robot_build.rangefinders.size(), false);
+  excluded_.assign(robot_build.rangefinders.size(), false);
+  points_.reserve(static_cast<std::size_t>(robot_build.scanner.beams) + robot_build.rangefinders.size() +
+                  kMemoryCapacity);
+  memory_.reserve(kMemoryCapacity);
   teleop_reason_.reserve(64);
 }
 
@@ -26,9 +35,26 @@ void IbisController::reset() {
   vfh_.reset();
   tank_.reset();
   points_.clear();
+  memory_.clear();
   mode_ = Mode::Semiautonomy;
   teleop_reason_.clear();
   has_last_t_ = false;
+  detector_.reset();
+  health_.scanner_failed = false;
+  std::fill(health_.rangefinder_failed.begin(), health_.rangefinder_failed.end(), false);
+  std::fill(excluded_.begin(), excluded_.end(), false);
+}
+
+void IbisController::mergeHealth(const SensorHealth& forced) {
+  const bool det = params_.detection.enabled;
+  const SensorHealth& d = detector_.health();
+  health_.scanner_failed = forced.scanner_failed || (det && d.scanner_failed);
+  for (std::size_t k = 0; k < health_.rangefinder_failed.size(); ++k) {
+    const bool f = (k < forced.rangefinder_failed.size() && forced.rangefinder_failed[k]) ||
+                   (det && d.rangefinder_failed[k]);
+    health_.rangefinder_failed[k] = f;
+    excluded_[k] = f || (det && detector_.rangefinderExcluded()[k]);
+  }
 }
 
 bool IbisController::latched() const {
@@ -63,11 +89,56 @@ bool IbisController::bearingClear(double bearing_rad, double e_m, bool scanner_o
   return true;
 }
 
+void IbisController::rememberHazards(const Pose2& X_WB, double t_s) {
+  const BraitenbergParams& bp = params_.braitenberg;
+  if (!(bp.memory_time_s > 0.0)) {  // no memory: this step's hazards only
+    for (int k = 0; k < braitenberg_.sensors(); ++k)
+      if (braitenberg_.hazard(k).kind != HazardKind::None) points_.push_back(braitenberg_.hazard(k).point_B);
+    return;
+  }
+  for (int k = 0; k < braitenberg_.sensors(); ++k) {
+    const HazardKind kind = braitenberg_.hazard(k).kind;
+    if (kind == HazardKind::None) continue;
+    if (kind == HazardKind::Convex) continue;  // stays in view as it comes closer: not remembered
+    const Vec2 p_W = X_WB.transformPoint(braitenberg_.hazard(k).point_B);
+    auto near = std::find_if(memory_.begin(), memory_.end(), [&](const RememberedHazard& m) {
+      return (m.p_W - p_W).squaredNorm() <= bp.memory_merge_m * bp.memory_merge_m;
+    });
+    if (near != memory_.end()) {
+      near->t_s = t_s;  // keep the position: a hole's point moves with the ground spot
+    } else if (memory_.size() < kMemoryCapacity) {
+      memory_.push_back({p_W, t_s});
+    } else {  // full: replace the oldest
+      *std::min_element(memory_.begin(), memory_.end(),
+                        [](const RememberedHazard& a, const RememberedHazard& b) { return a.t_s < b.t_s; }) = {p_W, t_s};
+    }
+  }
+  const Vec2 here = X_WB.position();
+  memory_.erase(std::remove_if(memory_.begin(), memory_.end(),
+                               [&](const RememberedHazard& m) {
+                                 return m.t_s < t_s - bp.memory_time_s || (m.p_W - here).norm() > bp.memory_range_m;
+                               }),
+                memory_.end());
+  for (const RememberedHazard& m : memory_) points_.push_back(X_WB.inverseTransformPoint(m.p_W));
+  for (int k = 0; k < braitenberg_.sensors(); ++k)
+    if (braitenberg_.hazard(k).kind == HazardKind::Convex) points_.push_back(braitenberg_.hazard(k).point_B);
+}
+
 ControllerOutput IbisController::step(const ControllerInput& in) {
   ControllerOutput out;
   const double dt = has_last_t_ && in.t_s > last_t_s_ ? in.t_s - last_t_s_ : 1.0 / params_.control_rate_hz;
   has_last_t_ = true;
   last_t_s_ = in.t_s;
+
+  // --- failure detection (paper §3.5) on the delivered readings; the sub-behaviours then see the
+  // filtered frame. Runs in every mode so the flags stay current.
+  const SensorFrame* frame = in.sensors;
+  if (params_.detection.enabled && in.sensors != nullptr) {
+    detector_.update(*in.sensors, in.t_s);
+    frame = &detector_.filtered();
+  }
+  mergeHealth(in.health);
+  out.health = summarize(health_);
 
   const double e = (in.goal_W - in.X_WB_estimate.position()).norm();
   const double bearing = goalHeadingError(in.X_WB_estimate, in.goal_W);
@@ -76,7 +147,7 @@ ControllerOutput IbisController::step(const ControllerInput& in) {
   out.nearest_obstacle_m = std::numeric_limits<double>::infinity();
   out.water_tank_level = tank_.level();
   out.behaviour = tank_.behaviour();
-  out.weights = weights(in.health, params_, tank_.behaviour());
+  out.weights = weights(health_, params_, tank_.behaviour());
 
   if (in.sensors != nullptr)
     for (const BumperReading& b : in.sensors->bumpers)
@@ -92,9 +163,9 @@ ControllerOutput IbisController::step(const ControllerInput& in) {
 
   // --- perception: obstacle points in B (scanner obstacle beams, then rangefinder hazards)
   points_.clear();
-  const bool scanner_ok = !in.health.scanner_failed;
+  const bool scanner_ok = !health_.scanner_failed;
   static const std::vector<RangeReading> kNoRanges;
-  const ScanReading* scan = in.sensors != nullptr ? &in.sensors->scan : nullptr;
+  const ScanReading* scan = frame != nullptr ? &frame->scan : nullptr;
   if (scanner_ok && scan != nullptr && !scan->range_m.empty()) {
     const ScannerGeometry& g = vfh_.geometry();
     IBIS_CHECK(static_cast<int>(scan->range_m.size()) == g.beams() && scan->valid.size() == scan->range_m.size(),
@@ -105,16 +176,20 @@ ControllerOutput IbisController::step(const ControllerInput& in) {
         points_.push_back(g.ray(i).pointB(scan->range_m[ui]));
     }
   }
+  braitenberg_.classify(frame != nullptr ? frame->ranges : kNoRanges, excluded_);
   const std::size_t n_scan = points_.size();
-  braitenberg_.classify(in.sensors != nullptr ? in.sensors->ranges : kNoRanges, in.health.rangefinder_failed);
-  for (int k = 0; k < braitenberg_.sensors(); ++k)
-    if (braitenberg_.hazard(k).kind != HazardKind::None) points_.push_back(braitenberg_.hazard(k).point_B);
+  rememberHazards(in.X_WB_estimate, in.t_s);
+  const std::size_t n_vfh = n_scan + memory_.size();  // scanner beams + remembered holes/overhangs
 
   // --- sub-behaviour 2: speed
   const SpeedParams& sp = params_.speed;
   const double v_cap = params_.semiautonomy_speed_max_mps;
   const double d_obs = nearestInCorridor(points_.data(), points_.size(), sp.corridor_half_width_m);
-  const double V = speedLaw(e, d_obs, v_cap, sp);
+  // Proximity from the scanner and the remembered holes/overhangs: the live rangefinder echoes
+  // already slow the robot through sub-behaviour 4's own factor f_4 (counting them twice made the
+  // rangefinder-only robot, scanner failed, crawl and turn into obstacles at a tight radius).
+  const double c_near = nearestClearance(points_.data(), n_vfh, sp.footprint_half_length_m, sp.footprint_half_width_m);
+  const double V = speedLaw(e, d_obs, c_near, v_cap, sp);
   out.nearest_obstacle_m = d_obs;
   out.speed_law_mps = V;
 
@@ -123,10 +198,11 @@ ControllerOutput IbisController::step(const ControllerInput& in) {
   s.obstacle_ahead = d_obs < params_.water_tank.front_blocked_distance_m;
   s.goal_bearing_rad = bearing;
   s.goal_bearing_clear = bearingClear(bearing, e, scanner_ok);
+  s.speed_mps = in.speed_mps;
   const Behaviour beh = tank_.update(e, v_cap * goalSpeedFactor(e, sp), dt, s);
   out.behaviour = beh;
   out.water_tank_level = tank_.level();
-  out.weights = weights(in.health, params_, beh);
+  out.weights = weights(health_, params_, beh);
 
   double target = bearing;
   if (beh != Behaviour::GoToGoalAvoid)
@@ -138,7 +214,9 @@ ControllerOutput IbisController::step(const ControllerInput& in) {
   out.sub_behaviour[0] = goalHeadingWheels(target, params_.heading, track_eff_m_);
   out.sub_behaviour[1] = speedWheels(V, sp);
   if (scanner_ok) {
-    const VfhResult& r = vfh_.updatePoints(points_.data(), n_scan, target, in.X_WB_estimate.yaw_rad);
+    // The histogram takes the scanner's obstacle beams and the remembered holes and overhangs
+    // (the scanner does not see those), a small certainty grid as in the original VFH.
+    const VfhResult& r = vfh_.updatePoints(points_.data(), n_vfh, target, in.X_WB_estimate.yaw_rad);
     out.sub_behaviour[2] = vfhWheels(r, v_share, track_eff_m_);
     out.vfh_direction_rad = r.direction_rad;
     out.vfh_blocked = r.blocked;

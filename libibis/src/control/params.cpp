@@ -43,7 +43,8 @@ void parseHeading(const io::Node& n, HeadingParams& p) {
 
 void parseSpeed(const io::Node& n, SpeedParams& p) {
   n.allowKeys({"goal_slowdown_distance_m", "obstacle_stop_distance_m", "obstacle_slowdown_distance_m",
-               "corridor_half_width_m", "avoid_speed_share"});
+               "corridor_half_width_m", "avoid_speed_share", "proximity_slowdown_m", "proximity_speed_min",
+               "footprint_half_length_m", "footprint_half_width_m"});
   p.goal_slowdown_distance_m = positive(n, "goal_slowdown_distance_m", p.goal_slowdown_distance_m, 100.0);
   p.obstacle_stop_distance_m = n.getDouble("obstacle_stop_distance_m", p.obstacle_stop_distance_m, 0.0, 100.0);
   p.obstacle_slowdown_distance_m =
@@ -53,6 +54,10 @@ void parseSpeed(const io::Node& n, SpeedParams& p) {
         .fail("obstacle_slowdown_distance_m must be > obstacle_stop_distance_m");
   p.corridor_half_width_m = positive(n, "corridor_half_width_m", p.corridor_half_width_m, 10.0);
   p.avoid_speed_share = n.getDouble("avoid_speed_share", p.avoid_speed_share, 0.0, 1.0);
+  p.proximity_slowdown_m = positive(n, "proximity_slowdown_m", p.proximity_slowdown_m, 100.0);
+  p.proximity_speed_min = n.getDouble("proximity_speed_min", p.proximity_speed_min, 0.0, 1.0);
+  p.footprint_half_length_m = positive(n, "footprint_half_length_m", p.footprint_half_length_m, 10.0);
+  p.footprint_half_width_m = positive(n, "footprint_half_width_m", p.footprint_half_width_m, 10.0);
 }
 
 void parseVfh(const io::Node& n, VfhParams& p) {
@@ -92,7 +97,10 @@ void parseVfh(const io::Node& n, VfhParams& p) {
 void parseBraitenberg(const io::Node& n, BraitenbergParams& p) {
   n.allowKeys({"ground_tolerance_m", "overhang_clearance_height_m", "proximity_near_m", "proximity_far_m",
                "hole_proximity", "slow_gain", "turn_gain", "side_weight", "centre_bias", "turn_speed_mps",
-               "sensors"});
+               "sensors", "memory_time_s", "memory_range_m", "memory_merge_m"});
+  p.memory_time_s = n.getDouble("memory_time_s", p.memory_time_s, 0.0, 1000.0);
+  p.memory_range_m = positive(n, "memory_range_m", p.memory_range_m, 100.0);
+  p.memory_merge_m = positive(n, "memory_merge_m", p.memory_merge_m, 10.0);
   p.ground_tolerance_m = n.getDouble("ground_tolerance_m", p.ground_tolerance_m, 0.0, 10.0);
   p.overhang_clearance_height_m = positive(n, "overhang_clearance_height_m", p.overhang_clearance_height_m, 10.0);
   p.proximity_near_m = n.getDouble("proximity_near_m", p.proximity_near_m, 0.0, 100.0);
@@ -173,6 +181,21 @@ void parseFollow(const io::Node& n, FollowParams& p) {
   if (auto w = n.find("weights")) p.weights = parseWeights(*w, p.weights);
 }
 
+void parseDetection(const io::Node& n, DetectionParams& p) {
+  n.allowKeys({"enabled", "sentinel_m", "sentinel_tolerance_m", "scanner_sentinel_fraction", "silence_timeout_periods",
+               "silence_margin_s", "startup_timeout_s", "latch_after_out_of_envelope", "recovery_valid_samples"});
+  p.enabled = n.getBool("enabled", p.enabled);
+  p.sentinel_m = n.getDouble("sentinel_m", p.sentinel_m, 0.0, 100.0);
+  p.sentinel_tolerance_m = n.getDouble("sentinel_tolerance_m", p.sentinel_tolerance_m, 0.0, 1.0);
+  p.scanner_sentinel_fraction = positive(n, "scanner_sentinel_fraction", p.scanner_sentinel_fraction, 1.0);
+  p.silence_timeout_periods = positive(n, "silence_timeout_periods", p.silence_timeout_periods, 1e6);
+  p.silence_margin_s = n.getDouble("silence_margin_s", p.silence_margin_s, 0.0, 100.0);
+  p.startup_timeout_s = n.getDouble("startup_timeout_s", p.startup_timeout_s, 0.0, 1e6);
+  p.latch_after_out_of_envelope =
+      static_cast<int>(n.getInt("latch_after_out_of_envelope", p.latch_after_out_of_envelope, 0, 1000000));
+  p.recovery_valid_samples = static_cast<int>(n.getInt("recovery_valid_samples", p.recovery_valid_samples, 0, 1000000));
+}
+
 // --- writing back
 std::string num(double v) {
   char buf[40];
@@ -203,7 +226,7 @@ const char* toString(AlphaLaw::Kind k) {
 ControllerParams parseControllerParams(const io::Node& n) {
   n.allowKeys({"control_rate_hz", "semiautonomy_speed_max_mps", "goal_reach_tolerance_m", "track_eff_factor",
                "operator_abort_t_s", "heading", "speed", "vfh", "braitenberg", "weights", "alpha", "water_tank",
-               "follow"});
+               "follow", "detection"});
   ControllerParams p;
   p.control_rate_hz = positive(n, "control_rate_hz", p.control_rate_hz, 1000.0);
   p.semiautonomy_speed_max_mps = positive(n, "semiautonomy_speed_max_mps", p.semiautonomy_speed_max_mps, 10.0);
@@ -218,6 +241,7 @@ ControllerParams parseControllerParams(const io::Node& n) {
   if (auto c = n.find("alpha")) parseAlpha(*c, p.alpha);
   if (auto c = n.find("water_tank")) parseWaterTank(*c, p.water_tank);
   if (auto c = n.find("follow")) parseFollow(*c, p.follow);
+  if (auto c = n.find("detection")) parseDetection(*c, p.detection);
   return p;
 }
 
@@ -241,7 +265,11 @@ std::string toYaml(const ControllerParams& p) {
      << "  obstacle_stop_distance_m: " << num(s.obstacle_stop_distance_m) << "\n"
      << "  obstacle_slowdown_distance_m: " << num(s.obstacle_slowdown_distance_m) << "\n"
      << "  corridor_half_width_m: " << num(s.corridor_half_width_m) << "\n"
-     << "  avoid_speed_share: " << num(s.avoid_speed_share) << "\n";
+     << "  avoid_speed_share: " << num(s.avoid_speed_share) << "\n"
+     << "  proximity_slowdown_m: " << num(s.proximity_slowdown_m) << "\n"
+     << "  proximity_speed_min: " << num(s.proximity_speed_min) << "\n"
+     << "  footprint_half_length_m: " << num(s.footprint_half_length_m) << "\n"
+     << "  footprint_half_width_m: " << num(s.footprint_half_width_m) << "\n";
   const VfhParams& v = p.vfh;
   os << "vfh:\n"
      << "  sector_width_deg: " << deg(v.sector_width_rad) << "\n"
@@ -273,7 +301,10 @@ std::string toYaml(const ControllerParams& p) {
      << "  turn_gain: " << num(b.turn_gain) << "\n"
      << "  side_weight: " << num(b.side_weight) << "\n"
      << "  centre_bias: " << num(b.centre_bias) << "\n"
-     << "  turn_speed_mps: " << num(b.turn_speed_mps) << "\n";
+     << "  turn_speed_mps: " << num(b.turn_speed_mps) << "\n"
+     << "  memory_time_s: " << num(b.memory_time_s) << "\n"
+     << "  memory_range_m: " << num(b.memory_range_m) << "\n"
+     << "  memory_merge_m: " << num(b.memory_merge_m) << "\n";
   if (!b.sensors.empty()) {
     os << "  sensors:\n";
     for (const auto& w : b.sensors)
@@ -312,6 +343,17 @@ std::string toYaml(const ControllerParams& p) {
      << "  look_behind_m: " << num(f.look_behind_m) << "\n"
      << "  weights:\n";
   writeWeights(os, "    ", f.weights);
+  const DetectionParams& d = p.detection;
+  os << "detection:\n"
+     << "  enabled: " << (d.enabled ? "true" : "false") << "\n"
+     << "  sentinel_m: " << num(d.sentinel_m) << "\n"
+     << "  sentinel_tolerance_m: " << num(d.sentinel_tolerance_m) << "\n"
+     << "  scanner_sentinel_fraction: " << num(d.scanner_sentinel_fraction) << "\n"
+     << "  silence_timeout_periods: " << num(d.silence_timeout_periods) << "\n"
+     << "  silence_margin_s: " << num(d.silence_margin_s) << "\n"
+     << "  startup_timeout_s: " << num(d.startup_timeout_s) << "\n"
+     << "  latch_after_out_of_envelope: " << d.latch_after_out_of_envelope << "\n"
+     << "  recovery_valid_samples: " << d.recovery_valid_samples << "\n";
   return os.str();
 }
 

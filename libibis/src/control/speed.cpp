@@ -20,6 +20,25 @@ double speedLaw(double e_m, double d_m, double v_cap_mps, const SpeedParams& p) 
   return v_cap_mps * goalSpeedFactor(e_m, p) * obstacleSpeedFactor(d_m, p);
 }
 
+double proximitySpeedFactor(double c_m, const SpeedParams& p) {
+  if (!std::isfinite(c_m)) return 1.0;
+  return p.proximity_speed_min + (1.0 - p.proximity_speed_min) * std::clamp(c_m / p.proximity_slowdown_m, 0.0, 1.0);
+}
+
+double speedLaw(double e_m, double d_m, double c_m, double v_cap_mps, const SpeedParams& p) {
+  return v_cap_mps * goalSpeedFactor(e_m, p) * std::min(obstacleSpeedFactor(d_m, p), proximitySpeedFactor(c_m, p));
+}
+
+double nearestClearance(const Vec2* pts, std::size_t n, double hl_m, double hw_m) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (pts[i].x() < 0.0) continue;
+    const double dx = std::max(0.0, pts[i].x() - hl_m), dy = std::max(0.0, std::fabs(pts[i].y()) - hw_m);
+    best = std::min(best, std::hypot(dx, dy));
+  }
+  return best;
+}
+
 WheelSpeeds speedWheels(double v_mps, const SpeedParams& p) {
   const double u = (1.0 - p.avoid_speed_share) * v_mps;
   return {u, u};

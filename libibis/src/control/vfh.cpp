@@ -98,7 +98,11 @@ void Vfh::choose(double target_rad, double yaw_rad) {
     // Everything blocked: stop the VFH speed and turn in place toward the freer side.
     double left = 0.0, right = 0.0;
     for (int k = 0; k < K; ++k) (sectorCentre(k) > 0.0 ? left : right) += primary_[static_cast<std::size_t>(k)];
-    const double side = left < right ? 1.0 : (right < left ? -1.0 : (r.target_rad >= 0.0 ? 1.0 : -1.0));
+    // A target well off the heading (a follow behaviour's turn, a goal behind) names the side;
+    // otherwise the freer side.
+    const double side = std::fabs(r.target_rad) > params_.sector_width_rad
+                            ? (r.target_rad > 0.0 ? 1.0 : -1.0)
+                            : (left < right ? 1.0 : (right < left ? -1.0 : (r.target_rad >= 0.0 ? 1.0 : -1.0)));
     r.blocked = true;
     r.direction_rad = side * span;
     r.speed_factor = 0.0;

@@ -1,6 +1,7 @@
 #include "ibis/control/water_tank.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ibis::control {
 
@@ -36,7 +37,8 @@ Behaviour WaterTank::update(double e_m, double v_ref_mps, double dt_s, const Sit
     e_switch_m_ = e_m;
     return behaviour_;
   }
-  const double progress = prev_e_m_ - e_m;
+  const double progress =
+      behaviour_ == Behaviour::GoToGoalAvoid ? prev_e_m_ - e_m : std::fabs(s.speed_mps) * dt_s;
   prev_e_m_ = e_m;
   const double expected = params_.k_exp * v_ref_mps * dt_s;
   level_ = std::max(0.0, level_ + std::max(0.0, expected - progress) - params_.leak_mps * dt_s);

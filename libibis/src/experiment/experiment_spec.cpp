@@ -3,7 +3,6 @@
 #include <filesystem>
 #include <set>
 
-#include "ibis/control/teleop_script.h"
 #include "ibis/io/yaml.h"
 
 namespace ibis::experiment {
@@ -32,7 +31,7 @@ ReferenceIndices parseReference(const io::Node& ref) {
 ExperimentSpec loadExperiment(const std::string& path) {
   const io::Node root = io::Node::loadFile(path);
   root.allowKeys({"name", "description", "world", "robot", "controller", "start", "goal", "t_max_s", "dt_s",
-                  "failure_t_s", "faults", "operator", "reference", "runs"});
+                  "failure_t_s", "faults", "localisation", "operator", "baseline", "reference", "runs"});
   ExperimentSpec s;
   s.source_file = path;
   s.name = root.getString("name", std::filesystem::path(path).stem().string());
@@ -75,19 +74,27 @@ ExperimentSpec loadExperiment(const std::string& path) {
     root.fail("dt_s (" + std::to_string(s.dt_s) + " s) is longer than the control period (" +
               std::to_string(control_period_s) + " s): lower dt_s or the control rate");
 
+  s.baseline.mrpt_config_file =
+      (std::filesystem::path(s.robot_file).parent_path() / "../baselines/reactive2d-ibis.ini").lexically_normal().string();
+  if (const auto b = root.find("baseline")) {
+    b->allowKeys({"type", "planner", "margin_m", "plan_time_s", "iterations", "config", "yaw_rate_max_degps"});
+    s.baseline.type = b->getChoice("type", "ibis", {"ibis", "path_tracker", "mrpt_reactive"});
+    s.baseline.planner =
+        b->getChoice("planner", "optimum", {"optimum", "rrtstar", "informed_rrtstar", "prmstar", "bitstar"});
+    s.baseline.margin_m = b->getDouble("margin_m", 0.1, 0.0, 2.0);
+    s.baseline.plan_time_s = b->getDouble("plan_time_s", 0.5, 0.001, 600.0);
+    s.baseline.plan_iterations = static_cast<std::uint64_t>(b->getInt("iterations", 0, 0, 100000000));
+    s.baseline.mrpt_yaw_rate_max_degps = b->getDouble("yaw_rate_max_degps", 60.0, 1.0, 720.0);
+    if (const auto c = b->find("config")) s.baseline.mrpt_config_file = requireExistingFile(*c);
+  }
+  if (const auto loc = root.find("localisation")) s.localisation = localisation::parseLocalisationParams(*loc);
   if (const auto op = root.find("operator")) {
-    op->allowKeys({"start_mode", "teleop_file", "abort_t_s"});
+    s.op.model = localisation::parseOperatorModelSpec(*op, {"start_mode", "abort_t_s"});
     s.op.start_mode = op->getChoice("start_mode", "semiautonomy", {"semiautonomy", "teleoperation"});
-    if (const auto tf = op->find("teleop_file")) {
-      s.op.teleop_file = requireExistingFile(*tf);
-      (void)control::TeleopScript::loadFile(s.op.teleop_file);  // validate now, before any run
-    }
     if (op->has("abort_t_s")) {
       s.op.abort_t_s = op->getDouble("abort_t_s", 0.0, 0.0, 1e5);
       s.controller.operator_abort_t_s = s.op.abort_t_s;  // the controller latches the Aborted mode
     }
-    if (s.op.start_mode == "teleoperation" && s.op.teleop_file.empty())
-      op->fail("start_mode teleoperation needs a teleop_file");
   }
 
   if (const auto ref = root.find("reference")) s.reference = parseReference(*ref);

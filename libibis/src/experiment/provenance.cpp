@@ -37,7 +37,11 @@ std::string provenanceJson(const ExperimentSpec& spec, const RunSpec& run, const
   j["dt_s"] = spec.dt_s;
   j["failure_t_s"] = spec.failure_t_s ? nlohmann::ordered_json(*spec.failure_t_s) : nlohmann::ordered_json(nullptr);
   j["faults"] = faults::toYaml(run.faults);
-  j["operator"] = {{"start_mode", spec.op.start_mode}, {"teleop_file", spec.op.teleop_file},
+  static const char* kOperatorNames[] = {"stop", "script", "drive_on"};
+  j["localisation"] = localisation::toString(spec.localisation.mode);
+  j["operator"] = {{"start_mode", spec.op.start_mode},
+                   {"model", kOperatorNames[static_cast<int>(spec.op.model.kind)]},
+                   {"teleop_file", spec.op.model.teleop_file},
                    {"abort_t_s", spec.op.abort_t_s ? nlohmann::ordered_json(*spec.op.abort_t_s) : nlohmann::ordered_json(nullptr)}};
   return j.dump(2);
 }

@@ -10,11 +10,16 @@
 #include <memory>
 #include <sstream>
 
-#include "ibis/control/teleop_script.h"
+#include "ibis/localisation/gps_integrity.h"
+#include "ibis/localisation/localisation_metrics.h"
 #include "ibis/faults/fault_injector.h"
 #include "ibis/experiment/provenance.h"
 #include "ibis/experiment/simulation.h"
+#include "ibis/mrpt/baselines.h"
 #include "ibis/mrpt/ibis_navigator.h"
+#include "ibis/planning/clearance.h"
+#include "ibis/planning/ompl_planner.h"
+#include "ibis/planning/visibility_graph.h"
 #include "ibis/mrpt/rawlog_writer.h"
 #include "sim_robot_interface.h"
 
@@ -44,16 +49,17 @@ class TimeseriesWriter {
  public:
   TimeseriesWriter(const std::string& path, const SensorSuiteSpec& spec) : out_(path), beams_(figureBeams(spec.scanner)) {
     out_ << std::setprecision(6);
-    out_ << "t_s,x_m,y_m,yaw_rad,speed_mps,goal_distance_m,goal_heading_error_rad,nearest_obstacle_m";
+    out_ << "t_s,x_m,y_m,yaw_rad,est_x_m,est_y_m,est_yaw_rad,speed_mps,goal_distance_m,goal_heading_error_rad,nearest_obstacle_m";
     for (int j = 1; j <= 4; ++j) out_ << ",u_L" << j << "_mps,u_R" << j << "_mps";
     out_ << ",u_L_mps,u_R_mps,wheel_L_mps,wheel_R_mps,c1,c2,c3,c4,water_tank,behaviour,mode";
     for (const auto& b : beams_) out_ << ",scan_" << b.first << "_m";
     for (const auto& r : spec.rangefinders) out_ << ",rf_" << r.name << "_m";
     out_ << ",bumper_contact,body_contact,scanner_failed,rangefinders_failed,faults_active\n";
   }
-  void write(double t_s, const robot::PlatformState& truth, const control::ControllerOutput& o, const SensorFrame& f,
-             std::uint64_t faults_active_mask, bool body_contact) {
-    out_ << t_s << ',' << truth.X_WB.x_m << ',' << truth.X_WB.y_m << ',' << truth.X_WB.yaw_rad << ',' << truth.v_mps
+  void write(double t_s, const robot::PlatformState& truth, const Pose2& estimate, const control::ControllerOutput& o,
+             const SensorFrame& f, std::uint64_t faults_active_mask, bool body_contact) {
+    out_ << t_s << ',' << truth.X_WB.x_m << ',' << truth.X_WB.y_m << ',' << truth.X_WB.yaw_rad << ',' << estimate.x_m
+         << ',' << estimate.y_m << ',' << estimate.yaw_rad << ',' << truth.v_mps
          << ',' << o.goal_distance_m << ',' << o.goal_heading_error_rad << ',' << o.nearest_obstacle_m;
     for (int j = 0; j < 4; ++j) out_ << ',' << o.sub_behaviour[j].left_mps << ',' << o.sub_behaviour[j].right_mps;
     out_ << ',' << o.command.left_mps << ',' << o.command.right_mps << ',' << truth.left_wheel_mps << ','
@@ -73,6 +79,50 @@ class TimeseriesWriter {
   std::vector<std::pair<std::string, int>> beams_;
 };
 
+/// A baseline's step in the IBIS output format (so the time series and counters are shared).
+const control::ControllerOutput& baselineOutput(const mrpt::nav::CAbstractNavigator& nav, const robot::WheelCommand& cmd,
+                                                const Pose2& X_WB, const Vec2& goal_W, control::ControllerOutput& o) {
+  o.command = {cmd.left_mps, cmd.right_mps};
+  o.weights = {0.0, 0.0, 0.0, 0.0};
+  o.sub_behaviour = {};
+  const auto state = nav.getCurrentState();
+  o.mode = state == mrpt::nav::CAbstractNavigator::NAV_ERROR ? control::Mode::EmergencyStop
+           : state == mrpt::nav::CAbstractNavigator::IDLE    ? control::Mode::GoalReached
+                                                              : control::Mode::Semiautonomy;
+  const Vec2 d = goal_W - X_WB.position();
+  o.goal_distance_m = d.norm();
+  o.goal_heading_error_rad = wrapAngle(std::atan2(d.y(), d.x()) - X_WB.yaw_rad);
+  return o;
+}
+
+/// The path a path-tracking baseline drives: the exact shortest path or an OMPL plan with full
+/// knowledge of the world, for the footprint's enclosing disc plus the margin.
+std::vector<Vec2> plannedPath(const ExperimentSpec& spec, RunResult& result) {
+  const world::Footprint fp = spec.robot.platform.footprint();
+  const double radius_m = planning::footprintRadius(fp) + spec.baseline.margin_m;
+  const planning::InflatedObstacles obstacles(spec.world, radius_m, fp.height_m);
+  std::vector<Vec2> path;
+  if (spec.baseline.planner == "optimum") {
+    if (const auto p = planning::exactShortestPath(obstacles, spec.start.position(), spec.goal_m)) {
+      path = p->polyline;
+      result.plan_length_m = p->length_m;
+    }
+  } else {
+    planning::PlannerOptions po;
+    po.planner = spec.baseline.planner;
+    po.time_s = spec.baseline.plan_time_s;
+    if (spec.baseline.plan_iterations > 0) po.iterations = spec.baseline.plan_iterations;
+    const planning::PlanResult r = planning::planOmpl(obstacles, spec.start.position(), spec.goal_m, po);
+    if (r.solved) {
+      path = r.path;
+      result.plan_length_m = r.length_m;
+    }
+  }
+  result.plan_found = !path.empty();
+  if (path.empty()) path = {spec.start.position(), spec.start.position()};  // no path: stay put
+  return path;
+}
+
 std::vector<bool> detectedRangefinders(const control::HealthSummary& h, std::size_t n) {
   std::vector<bool> out(n);
   for (std::size_t k = 0; k < n; ++k) out[k] = h.rangefinderFailed(static_cast<int>(k));
@@ -88,8 +138,7 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
 
   const Rng run_rng = Rng(run.seed).child("run/" + run.name);
   Simulation sim(spec.world, spec.robot, spec.start, run_rng);
-  std::unique_ptr<control::TeleopScript> teleop;
-  if (!spec.op.teleop_file.empty()) teleop = std::make_unique<control::TeleopScript>(control::TeleopScript::loadFile(spec.op.teleop_file));
+  std::unique_ptr<localisation::OperatorModel> op = localisation::makeOperatorModel(spec.op.model);
 
   // Faults sit between the ideal sensors and the controller: the navigator only sees `delivered`.
   faults::FaultInjector injector(run.faults, spec.robot.sensors, spec.world.origin, run_rng);
@@ -107,10 +156,47 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
     for (const auto& f : run.faults) failure_t_s = std::min(failure_t_s, f.onset_s);
   }
 
+  // The position controller: GPS/INS EKF on the delivered (possibly faulted) readings, and the
+  // GPS integrity monitor that hands over to the operator.
+  localisation::GpsInsLocaliser localiser(spec.localisation, spec.robot.sensors, spec.world.origin, spec.start);
+  const bool ideal_localisation = spec.localisation.mode == localisation::LocalisationMode::Ideal;
+  auto updateLocalisation = [&] {
+    if (ideal_localisation)
+      localiser.updateIdeal(sim.truth());
+    else
+      localiser.update(delivered, sim.time_s());
+  };
+  updateLocalisation();
+  localisation::GpsIntegrityMonitor integrity(spec.localisation.integrity, spec.world.origin);
+  localisation::LocalisationMetrics loc_metrics;
+  double first_gps_fault_s = std::numeric_limits<double>::infinity();
+  for (const auto& f : run.faults)
+    if (f.kind == faults::SensorKind::Gps) first_gps_fault_s = std::min(first_gps_fault_s, f.onset_s);
+
   mrptnav::SimulatedClock clock(0.0);
-  SimRobotInterface robot(sim, delivered, teleop.get());
-  mrptnav::IbisNavigator nav(robot, spec.controller, spec.robot.sensors, spec.robot.platform.track_m);
+  SimRobotInterface robot(sim, delivered, localiser, *op, spec.goal_m);
+  robot.setMinLoggingLevel(mrpt::system::LVL_WARN);  // MRPT's interface logs every event at INFO
+  // The controller: the IBIS navigator, or a baseline, all MRPT navigators on the same interface.
+  const double control_period_s = 1.0 / spec.controller.control_rate_hz;
+  std::unique_ptr<mrpt::nav::CAbstractNavigator> nav_owner;
+  mrptnav::IbisNavigator* ibis_nav = nullptr;
+  if (spec.baseline.type == "ibis") {
+    auto n = std::make_unique<mrptnav::IbisNavigator>(robot, spec.controller, spec.robot.sensors,
+                                                      spec.robot.platform.track_m);
+    ibis_nav = n.get();
+    nav_owner = std::move(n);
+  } else if (spec.baseline.type == "path_tracker") {
+    const std::vector<Vec2> path = plannedPath(spec, result);
+    nav_owner = std::make_unique<mrptnav::PathTrackerNavigator>(
+        robot, control::pathTrackerParamsFrom(spec.controller), path, spec.robot.platform.track_m, control_period_s);
+  } else {
+    nav_owner = mrptnav::makeMrptReactiveNavigator(
+        robot, spec.robot.platform, spec.controller.semiautonomy_speed_max_mps, spec.baseline.mrpt_yaw_rate_max_degps,
+        spec.baseline.mrpt_config_file, (std::filesystem::temp_directory_path() / "ibis_ptg_cache").string());
+  }
+  mrpt::nav::CAbstractNavigator& nav = *nav_owner;
   nav.initialize();
+  result.controller = spec.baseline.label();
 
   std::unique_ptr<TimeseriesWriter> ts;
   std::unique_ptr<mrpt_glue::RawlogWriter> rawlog;
@@ -122,10 +208,20 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
     rawlog = std::make_unique<mrpt_glue::RawlogWriter>(outputs.rawlog_file, "ibis run " + spec.name + "/" + run.name +
                                                                                " seed " + std::to_string(run.seed));
   }
-  if (!outputs.navlog_file.empty()) nav.enableNavlog(outputs.navlog_file);
+  if (!outputs.navlog_file.empty() && ibis_nav) ibis_nav->enableNavlog(outputs.navlog_file);
 
-  if (spec.op.start_mode == "teleoperation") nav.requestTeleoperation("experiment starts in teleoperation");
-  nav.navigateTo(spec.goal_m, spec.controller.goal_reach_tolerance_m);
+  if (spec.op.start_mode == "teleoperation" && ibis_nav) {
+    ibis_nav->requestTeleoperation("experiment starts in teleoperation");
+    op->startTeleoperation(0.0);
+  }
+  if (ibis_nav) {
+    ibis_nav->navigateTo(spec.goal_m, spec.controller.goal_reach_tolerance_m);
+  } else if (!(spec.baseline.type == "path_tracker" && !result.plan_found)) {
+    mrpt::nav::CAbstractNavigator::TNavigationParams np;
+    np.target.target_coords = mrpt::math::TPose2D(spec.goal_m.x(), spec.goal_m.y(), 0.0);
+    np.target.targetAllowedDistance = spec.controller.goal_reach_tolerance_m;
+    nav.navigate(&np);
+  }
 
   const double dt = spec.dt_s;
   const long control_every = std::max(1L, std::lround(1.0 / (spec.controller.control_rate_hz * dt)));
@@ -135,16 +231,31 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
   control::Mode prev_mode = control::Mode::Semiautonomy;
   control::Behaviour prev_beh = control::Behaviour::GoToGoalAvoid;
   double control_period = control_every * dt;
+  control::ControllerOutput baseline_out;
 
-  auto goalDistance = [&] { return (sim.truth().X_WB.position() - spec.goal_m).norm(); };
+  // The indices use what the robot knows (the estimate), as the study's controller computed them;
+  // safety (collisions, clearance) uses ground truth.
+  auto goalDistance = [&] { return (localiser.estimate().position() - spec.goal_m).norm(); };
   for (long k = 0; k < max_steps; ++k) {
     const double t = k * dt;
     if (k % control_every == 0) {
       clock.set(t);
+      if (!ideal_localisation) {
+        const auto& st = integrity.check(delivered.gps, t, spec.goal_m);
+        if (st.handover_now && ibis_nav) {
+          ibis_nav->requestTeleoperation(std::string("GPS integrity: ") + localisation::toString(st.handover_reason));
+          op->startTeleoperation(t);
+          result.handover_reason = localisation::toString(st.handover_reason);
+        }
+        if (st.resumed_now && ibis_nav) ibis_nav->requestSemiautonomy();
+      }
       nav.navigationStep();
       ++result.control_steps;
-      if (nav.hasOutput()) {
-        const auto& o = nav.lastOutput();
+      const bool has_output = ibis_nav ? ibis_nav->hasOutput() : true;
+      if (has_output) {
+        const control::ControllerOutput& o =
+            ibis_nav ? ibis_nav->lastOutput()
+                     : baselineOutput(nav, robot.command(), localiser.estimate(), spec.goal_m, baseline_out);
         result.behaviour_time_s[control::toString(o.behaviour)] += control_period;
         result.mode_time_s[control::toString(o.mode)] += control_period;
         if (o.behaviour != prev_beh) ++result.behaviour_switches;
@@ -154,15 +265,17 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
         prev_beh = o.behaviour;
         prev_mode = o.mode;
         scorer.step(t, o.health.scanner_failed, detectedRangefinders(o.health, spec.robot.sensors.rangefinders.size()));
-        if (ts) ts->write(t, sim.truth(), o, delivered, injector.activeMask(t), sim.inContact());
+        loc_metrics.add(t, localiser.estimate(), sim.truth().X_WB, o.mode == control::Mode::Teleoperation);
+        if (ts) ts->write(t, sim.truth(), localiser.estimate(), o, delivered, injector.activeMask(t), sim.inContact());
       }
     }
     if (rawlog) rawlog->writeFrame(delivered, spec.robot.sensors, sim.truth().X_WB, t);
     sim.step(robot.command(), dt);
     injector.apply(sim.sensors(), sim.time_s(), delivered);
+    updateLocalisation();
     min_clearance = std::min(min_clearance, sim.clearance_m());
     const double e = goalDistance();
-    acc.add(metrics::RunSample{sim.time_s(), e, std::abs(sim.truth().v_mps)});
+    acc.add(metrics::RunSample{sim.time_s(), e, std::abs(localiser.speed_mps())});
     if (e <= spec.controller.goal_reach_tolerance_m) break;
   }
 
@@ -172,6 +285,15 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
   result.duration_s = sim.time_s();
   result.final_goal_distance_m = goalDistance();
   result.detection = scorer.finish();
+  const auto loc = loc_metrics.summary();
+  result.loc_rmse_m = loc.loc_rmse_m;
+  result.loc_max_error_m = loc.loc_max_error_m;
+  result.handover_t_s = loc.handover_t_s;
+  result.handover_latency_s = std::isfinite(first_gps_fault_s) && std::isfinite(loc.handover_t_s)
+                                  ? loc.handover_t_s - first_gps_fault_s
+                                  : std::nan("");
+  result.teleop_distance_m = loc.teleop_distance_m;
+  result.teleop_time_s = loc.teleop_time_s;
 
   if (!outputs.dir.empty()) {
     std::ofstream(outputs.dir + "/summary.json") << summaryJson(result) << "\n";
@@ -183,6 +305,7 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
 std::string summaryJson(const RunResult& r) {
   Json j;
   j["name"] = r.name;
+  j["controller"] = r.controller;
   j["seed"] = r.seed;
   j["reached"] = r.indices.reached;
   j["E_m2s"] = finiteOrNull(r.indices.E_m2s);
@@ -202,7 +325,18 @@ std::string summaryJson(const RunResult& r) {
   j["behaviour_time_s"] = r.behaviour_time_s;
   j["mode_time_s"] = r.mode_time_s;
   j["control_steps"] = r.control_steps;
+  if (r.controller.rfind("path_tracker", 0) == 0) {
+    j["plan_found"] = r.plan_found;
+    j["plan_length_m"] = finiteOrNull(r.plan_length_m);
+  }
   const auto& d = r.detection;
+  j["loc_rmse_m"] = finiteOrNull(r.loc_rmse_m);
+  j["loc_max_error_m"] = finiteOrNull(r.loc_max_error_m);
+  j["handover_t_s"] = finiteOrNull(r.handover_t_s);
+  j["handover_latency_s"] = finiteOrNull(r.handover_latency_s);
+  j["handover_reason"] = r.handover_reason;
+  j["teleop_distance_m"] = r.teleop_distance_m;
+  j["teleop_time_s"] = r.teleop_time_s;
   j["faults_injected"] = d.faults_injected;
   j["detection"] = {{"detectable", d.detectable},
                     {"detected", d.detected},

@@ -6,30 +6,34 @@
 
 #include <cmath>
 
-#include "ibis/control/teleop_script.h"
 #include "ibis/experiment/simulation.h"
+#include "ibis/localisation/gps_ins_ekf.h"
+#include "ibis/localisation/operator_model.h"
 #include "ibis/mrpt/ibis_navigator.h"
 
 namespace ibis::experiment {
 
 /// Implements mrpt::nav::CRobot2NavInterface on the ibis Simulation, plus the typed IBIS sensor
-/// extension. Localisation is ideal here (the pose is ground truth); the GPS/INS estimate plugs in
-/// at getCurrentPoseAndSpeeds.
+/// extension. The pose it reports is the position controller's estimate (GPS/INS EKF, or ground
+/// truth in the ideal-localisation ablation); the operator (teleoperation) watches the real robot.
 class SimRobotInterface final : public mrpt::nav::CRobot2NavInterface, public mrptnav::IbisSensorSource {
  public:
-  /// `delivered` is the frame the controller sees (after fault injection); it must outlive this.
-  SimRobotInterface(Simulation& sim, const SensorFrame& delivered, const control::TeleopScript* teleop)
-      : sim_(sim), delivered_(delivered), teleop_(teleop), track_m_(sim.robot().platform.track_m) {
+  /// `delivered` is the frame the controller sees (after fault injection); all references must
+  /// outlive this object.
+  SimRobotInterface(Simulation& sim, const SensorFrame& delivered, const localisation::GpsInsLocaliser& localiser,
+                    localisation::OperatorModel& op, const Vec2& goal_W)
+      : sim_(sim), delivered_(delivered), localiser_(localiser), operator_(op), goal_W_(goal_W),
+        track_m_(sim.robot().platform.track_m) {
     health_.rangefinder_failed.assign(sim.robot().sensors.rangefinders.size(), false);
   }
 
   bool getCurrentPoseAndSpeeds(mrpt::math::TPose2D& pose, mrpt::math::TTwist2D& vel_global,
                                mrpt::system::TTimeStamp& timestamp, mrpt::math::TPose2D& odometry,
                                std::string& frame_id) override {
-    const auto& s = sim_.truth();
-    pose = mrpt::math::TPose2D(s.X_WB.x_m, s.X_WB.y_m, s.X_WB.yaw_rad);
-    vel_global = mrpt::math::TTwist2D(std::cos(s.X_WB.yaw_rad) * s.v_mps, std::sin(s.X_WB.yaw_rad) * s.v_mps,
-                                      s.omega_radps);
+    const Pose2 X = localiser_.estimate();
+    const double v = localiser_.speed_mps();
+    pose = mrpt::math::TPose2D(X.x_m, X.y_m, X.yaw_rad);
+    vel_global = mrpt::math::TTwist2D(std::cos(X.yaw_rad) * v, std::sin(X.yaw_rad) * v, delivered_.odometry.omega_radps);
     timestamp = mrpt::Clock::now();  // simulated clock (mrptnav::SimulatedClock)
     const Pose2& o = delivered_.odometry.X_OB;
     odometry = mrpt::math::TPose2D(o.x_m, o.y_m, o.yaw_rad);
@@ -51,16 +55,19 @@ class SimRobotInterface final : public mrpt::nav::CRobot2NavInterface, public mr
   mrpt::kinematics::CVehicleVelCmd::Ptr getStopCmd() override {
     return std::make_shared<mrpt::kinematics::CVehicleVelCmd_DiffDriven>();
   }
+  /// The scanner's returns as robot-frame points, for navigators that only read obstacles (MRPT's
+  /// reactive navigator). Ground returns of the down-tilted fan are not obstacles: only points at
+  /// least kObstacleMinHeight_m above the ground are reported.
   bool senseObstacles(mrpt::maps::CSimplePointsMap& obstacles, mrpt::system::TTimeStamp& timestamp) override {
+    constexpr double kObstacleMinHeight_m = 0.10;
     obstacles.clear();
     const auto& sc = sim_.robot().sensors.scanner;
     const auto& scan = delivered_.scan;
     for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
       if (!scan.valid[i]) continue;
-      const double a = sc.mount.yaw_rad + sc.beamAngle(static_cast<int>(i));
-      const double r = scan.range_m[i] * std::cos(sc.mount.pitch_rad);
-      obstacles.insertPoint(static_cast<float>(sc.mount.x_m + r * std::cos(a)),
-                            static_cast<float>(sc.mount.y_m + r * std::sin(a)), 0.0f);
+      const Vec3 p = sc.beamPoint_B(static_cast<int>(i), scan.range_m[i]);
+      if (p.z() < kObstacleMinHeight_m) continue;
+      obstacles.insertPoint(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
     }
     timestamp = mrpt::Clock::now();
     return true;
@@ -72,7 +79,7 @@ class SimRobotInterface final : public mrpt::nav::CRobot2NavInterface, public mr
   const SensorFrame& ibisSensors() override { return delivered_; }
   control::SensorHealth ibisSensorHealth() override { return health_; }
   control::WheelSpeeds operatorCommand() override {
-    return teleop_ ? teleop_->commandAt(sim_.time_s()) : control::WheelSpeeds{};
+    return operator_.command(sim_.time_s(), sim_.truth().X_WB, goal_W_);
   }
 
   [[nodiscard]] robot::WheelCommand command() const { return command_; }
@@ -81,7 +88,9 @@ class SimRobotInterface final : public mrpt::nav::CRobot2NavInterface, public mr
  private:
   Simulation& sim_;
   const SensorFrame& delivered_;
-  const control::TeleopScript* teleop_;
+  const localisation::GpsInsLocaliser& localiser_;
+  localisation::OperatorModel& operator_;
+  Vec2 goal_W_;
   double track_m_;
   double nav_t0_s_{0.0};
   robot::WheelCommand command_;

@@ -35,9 +35,12 @@ IbisNavigator::IbisNavigator(mrpt::nav::CRobot2NavInterface& robot, const contro
   // The study's runs last up to Tmax = 100 s and may make slow progress around obstacles: the
   // MRPT "not approaching the target" alarm would abort them, so leave the verdict to the metrics.
   params_abstract_navigator.alarm_seems_not_approaching_target_timeout = 1e9;
-  // MRPT's navigators log every step at DEBUG/INFO; experiments print their own tables.
+  // MRPT's navigators log every step at DEBUG/INFO and the e-stop at ERROR on the console;
+  // experiments record these in their own outputs (summary.json: emergency_stop), so keep the
+  // console quiet (sweeps run thousands of episodes). Messages still reach logging callbacks.
   setMinLoggingLevel(mrpt::system::LVL_WARN);
   robot.setMinLoggingLevel(mrpt::system::LVL_WARN);
+  logging_enable_console_output = false;
   m_timlog_delays.enable(false);  // its destructor would print a timing report
   fallback_frame_.scan.range_m.assign(build_.scanner.beams, build_.scanner.range_max_m);
   fallback_frame_.scan.valid.assign(build_.scanner.beams, 0);
@@ -58,6 +61,7 @@ void IbisNavigator::navigateTo(const Vec2& goal_W, double allowed_distance_m) {
 }
 
 void IbisNavigator::requestTeleoperation(const std::string& reason) { controller_->requestTeleoperation(reason); }
+void IbisNavigator::requestSemiautonomy() { controller_->requestSemiautonomy(); }
 
 void IbisNavigator::navigationStep() {
   mrpt::nav::CWaypointsNavigator::navigationStep();
@@ -157,14 +161,13 @@ void IbisNavigator::writeNavlogRecord(const control::ControllerInput& in, const 
   const Vec2 g_B = in.X_WB_estimate.inverseTransformPoint(goal_W_);
   rec.WS_targets_relative.emplace_back(g_B.x(), g_B.y(), 0.0);
   rec.robotShape_radius = 0.77;
-  // Obstacles: the valid scanner returns, in the robot frame (planar projection).
+  // Obstacles: the valid scanner returns above the ground, in the robot frame.
   const auto& sc = build_.scanner;
   for (std::size_t i = 0; i < in.sensors->scan.range_m.size(); ++i) {
     if (!in.sensors->scan.valid[i]) continue;
-    const double a = sc.mount.yaw_rad + sc.beamAngle(static_cast<int>(i));
-    const double r = in.sensors->scan.range_m[i] * std::cos(sc.mount.pitch_rad);
-    rec.WS_Obstacles.insertPoint(static_cast<float>(sc.mount.x_m + r * std::cos(a)),
-                                 static_cast<float>(sc.mount.y_m + r * std::sin(a)), 0.0f);
+    const Vec3 p = sc.beamPoint_B(static_cast<int>(i), in.sensors->scan.range_m[i]);
+    if (p.z() < 0.1) continue;
+    rec.WS_Obstacles.insertPoint(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
   }
   auto c = std::make_shared<CVehicleVelCmd_DiffDriven>();
   *c = dynamic_cast<const CVehicleVelCmd_DiffDriven&>(cmd);  // operator= is safe, the copy ctor is not

@@ -90,12 +90,13 @@ TEST(BraitenbergTest, FrontRightObstacleTurnsLeft) {
   const double v = kShare * (1.0 - c * prox);
   EXPECT_NEAR(br.proximity(test::kFR), prox, 1e-9);
   EXPECT_NEAR(r.u.right_mps, v, 1e-9);
-  EXPECT_NEAR(r.u.left_mps, v - 2.0 * std::min(1.0, 1.5 * s * c * prox), 1e-9);
+  EXPECT_NEAR(r.u.left_mps, v - p.turn_speed_mps * std::min(1.0, p.turn_gain * s * c * prox), 1e-9);
   EXPECT_LT(r.u.right_mps, kShare);  // and it slows
 }
 
 TEST(BraitenbergTest, FrontLeftObstacleTurnsRightAndCentreSlowsBoth) {
-  Braitenberg br(BraitenbergParams{}, test::ibisBuild().rangefinders);
+  const BraitenbergParams p;
+  Braitenberg br(p, test::ibisBuild().rangefinders);
   auto rd = groundReadings();
   rd[test::kFL] = echo(1.5);
   const BraitenbergResult& l = br.update(rd, {}, kShare);
@@ -109,7 +110,7 @@ TEST(BraitenbergTest, FrontLeftObstacleTurnsRightAndCentreSlowsBoth) {
   EXPECT_LE(c.u.left_mps, c.u.right_mps);  // the centre bias breaks the tie to the left
   const double prox = (4.0 - 1.0 * std::cos(deg2rad(7.0))) / 3.5;
   EXPECT_NEAR(c.u.right_mps, kShare * (1.0 - prox), 1e-9);  // slow weight cos 0 = 1
-  EXPECT_NEAR(c.u.right_mps - c.u.left_mps, 2.0 * std::min(1.0, 0.6 * prox), 1e-9);
+  EXPECT_NEAR(c.u.right_mps - c.u.left_mps, p.turn_speed_mps * std::min(1.0, p.centre_bias * prox), 1e-9);
 }
 
 TEST(BraitenbergTest, HolesAndOverhangsAreHazards) {

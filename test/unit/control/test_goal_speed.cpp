@@ -18,7 +18,7 @@ TEST(GoalHeading, BearingErrorIsWrappedAndSigned) {
 }
 
 TEST(GoalHeading, GoalToTheLeftMakesTheRightWheelFaster) {
-  HeadingParams p;  // K = 1 /s, omega_max 0.8
+  HeadingParams p;  // K = 1 /s
   const double B = 0.98;
   const WheelSpeeds u = goalHeadingWheels(0.3, p, B);
   EXPECT_GT(u.right_mps, u.left_mps);
@@ -27,11 +27,12 @@ TEST(GoalHeading, GoalToTheLeftMakesTheRightWheelFaster) {
   const WheelSpeeds r = goalHeadingWheels(-0.2, p, B);
   EXPECT_GT(r.left_mps, r.right_mps);
   const WheelSpeeds sat = goalHeadingWheels(2.0, p, B);  // saturates at omega_max
-  EXPECT_NEAR(sat.right_mps - sat.left_mps, 0.8 * B, 1e-12);
+  EXPECT_NEAR(sat.right_mps - sat.left_mps, p.omega_max_radps * B, 1e-12);
 }
 
 TEST(Speed, FullInTheOpenReducedNearGoalAndObstacles) {
-  SpeedParams p;  // goal slowdown 3 m, obstacle stop 1.2 m / slowdown 6 m
+  SpeedParams p;  // goal slowdown 3 m, obstacle stop 1.2 m / slowdown 6 m (pinned below)
+  p.obstacle_slowdown_distance_m = 6.0;
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_DOUBLE_EQ(speedLaw(20.0, inf, 1.4, p), 1.4);
   EXPECT_DOUBLE_EQ(speedLaw(20.0, 7.0, 1.4, p), 1.4);            // obstacle beyond the slowdown distance
@@ -40,6 +41,18 @@ TEST(Speed, FullInTheOpenReducedNearGoalAndObstacles) {
   EXPECT_NEAR(speedLaw(1.5, 3.6, 1.4, p), 0.35, 1e-12);          // both
   EXPECT_DOUBLE_EQ(speedLaw(20.0, 1.0, 1.4, p), 0.0);            // inside the stop distance
   EXPECT_GT(speedLaw(0.5, inf, 1.4, p), 0.0);                    // still moving at the reach radius
+  // Proximity beside the path: m + (1 - m) c / c1, here m = 0.3, c1 = 4 m.
+  p.proximity_speed_min = 0.3;
+  p.proximity_slowdown_m = 4.0;
+  EXPECT_NEAR(speedLaw(20.0, inf, 1.0, 1.4, p), 1.4 * (0.3 + 0.7 * 0.25), 1e-12);
+  EXPECT_NEAR(speedLaw(20.0, 3.6, 3.0, 1.4, p), 0.7, 1e-12);  // the corridor factor 0.5 is lower
+  EXPECT_DOUBLE_EQ(speedLaw(20.0, inf, inf, 1.4, p), 1.4);
+  // Footprint clearance: beside the body (|y| - 0.425), ahead of it (x - 0.65), corner (hypot);
+  // points behind the centre do not count.
+  const Vec2 side(0.2, 1.425), corner(1.65, 1.425), behind(-1.0, 0.5);
+  EXPECT_NEAR(nearestClearance(&side, 1, 0.65, 0.425), 1.0, 1e-12);
+  EXPECT_NEAR(nearestClearance(&corner, 1, 0.65, 0.425), std::sqrt(2.0), 1e-12);
+  EXPECT_TRUE(std::isinf(nearestClearance(&behind, 1, 0.65, 0.425)));
   const WheelSpeeds u = speedWheels(1.4, p);
   EXPECT_NEAR(u.left_mps, 0.4 * 1.4, 1e-12);  // (1 - sigma) V, sigma = 0.6
   EXPECT_DOUBLE_EQ(u.left_mps, u.right_mps);

@@ -25,7 +25,7 @@ TEST(ControllerParamsTest, DefaultFileEqualsInClassDefaults) {
   EXPECT_EQ(toYaml(file), toYaml(ControllerParams{}));
   EXPECT_DOUBLE_EQ(file.semiautonomy_speed_max_mps, 1.4);
   EXPECT_DOUBLE_EQ(file.control_rate_hz, 20.0);
-  EXPECT_DOUBLE_EQ(file.vfh.robot_radius_m + file.vfh.safety_distance_m, 1.07);
+  EXPECT_DOUBLE_EQ(file.vfh.robot_radius_m + file.vfh.safety_distance_m, 0.8);  // documented r_rs
   EXPECT_EQ(file.alpha.kind, AlphaLaw::Kind::Power);
   EXPECT_FALSE(file.operator_abort_t_s.has_value());
 }

@@ -11,6 +11,19 @@ using namespace ibis::control;
 
 namespace {
 
+/// The gains the hand geometry below is worked out for (d_max 8 m, b = 1/64, r_rs = 1.07 m,
+/// s_max 40 deg), independent of the tuned defaults.
+VfhParams handParams() {
+  VfhParams p;
+  p.d_max_m = 8.0;
+  p.b = 1.0 / 64.0;
+  p.robot_radius_m = 0.77;
+  p.safety_distance_m = 0.3;
+  p.wide_valley_rad = deg2rad(40.0);
+  return p;
+}
+
+
 /// Flat ground: beam at in-plane angle psi from a scanner at height h pitched p down meets the
 /// ground at h / (sin p cos psi) (paper.md §2.3 / §10.3).
 ScanReading groundScan(const ScannerSpec& s) {
@@ -97,7 +110,7 @@ TEST(VfhTest, WallOnTheRightHalfSteersLeftOfIt) {
 
 TEST(VfhTest, DensityAheadSetsTheSpeedFactor) {
   const SensorSuiteSpec b = test::ibisBuild();
-  VfhParams p;  // a = 1, b = 1/64, h_m = 6
+  VfhParams p = handParams();  // a = 1, b = 1/64, h_m = 6
   Vfh vfh(p, b.scanner);
   const Vec2 pt(5.0, 0.0);
   const VfhResult& r = vfh.updatePoints(&pt, 1, 0.0, 0.0);
@@ -112,7 +125,7 @@ TEST(VfhTest, DensityAheadSetsTheSpeedFactor) {
 
 TEST(VfhTest, HysteresisKeepsThePreviousStateBetweenThresholds) {
   const SensorSuiteSpec b = test::ibisBuild();
-  VfhParams p;  // low 1, high 2; a point at 4 m adds m = 1 - 16/64 = 0.75
+  VfhParams p = handParams();  // low 1, high 2; a point at 4 m adds m = 1 - 16/64 = 0.75
   Vfh vfh(p, b.scanner);
   const Vec2 three[3] = {{4.0, 0.0}, {4.0, 0.0}, {4.0, 0.0}};
   const int k = vfh.sectorOf(deg2rad(2.5));
@@ -130,7 +143,7 @@ TEST(VfhTest, HysteresisKeepsThePreviousStateBetweenThresholds) {
 
 TEST(VfhTest, EverythingBlockedTurnsInPlaceTowardTheFreerSide) {
   const SensorSuiteSpec b = test::ibisBuild();
-  VfhParams p;
+  VfhParams p = handParams();
   Vfh vfh(p, b.scanner);
   // points within r_rs: each blocks the whole +-90 deg span; more of them on the right
   std::vector<Vec2> pts;
@@ -147,7 +160,7 @@ TEST(VfhTest, EverythingBlockedTurnsInPlaceTowardTheFreerSide) {
 
 TEST(VfhTest, WideValleyCandidateSitsHalfSmaxInsideTheBorder) {
   const SensorSuiteSpec b = test::ibisBuild();
-  VfhParams p;
+  VfhParams p = handParams();
   Vfh vfh(p, b.scanner);
   // dense cluster straight ahead at 3 m blocks around 0; target inside the blocked part
   std::vector<Vec2> pts(6, Vec2(3.0, 0.0));

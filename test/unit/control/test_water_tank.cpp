@@ -124,3 +124,32 @@ TEST(WallFollowTest, KeepsTheObstacleAtTheSetDistanceOnItsSide) {
   EXPECT_NEAR(followDirection(+1, nullptr, 0, p, hw).direction_rad, deg2rad(30.0), 1e-12);
   EXPECT_NEAR(followDirection(-1, nullptr, 0, p, hw).direction_rad, -deg2rad(30.0), 1e-12);
 }
+
+// While following, the progress is the distance driven: a follow behaviour that keeps moving (even
+// away from the goal, as out of a U-shaped trap) does not overflow; one that stalls does.
+TEST(WaterTankTest, FollowingFillsOnlyWhenTheRobotStopsMoving) {
+  WaterTankParams p;
+  p.capacity_m = 0.29;
+  p.follow_capacity_factor = 2.0;
+  p.leak_mps = 0.0;
+  WaterTank tank(p);
+  (void)tank.update(10.0, 1.0, 0.1, Situation{});
+  tank.setBehaviour(Behaviour::FollowObstacleRight, 10.0);
+  Situation moving = blockedAhead(0.3);
+  moving.speed_mps = 0.6;  // drives 0.06 m per step > expected 0.5 * 1.0 * 0.1 = 0.05
+  double e = 10.0;
+  for (int k = 0; k < 100; ++k) {
+    e += 0.06;  // moving away from the goal
+    EXPECT_EQ(tank.update(e, 1.0, 0.1, moving), Behaviour::FollowObstacleRight);
+  }
+  EXPECT_DOUBLE_EQ(tank.level(), 0.0);
+  moving.speed_mps = 0.2;  // 0.02 m per step: inflow 0.03 per step, capacity 0.58 -> overflow on step 20
+  int k = 0;
+  Behaviour b = Behaviour::FollowObstacleRight;
+  while (b == Behaviour::FollowObstacleRight && k < 100) {
+    b = tank.update(e, 1.0, 0.1, moving);
+    ++k;
+  }
+  EXPECT_EQ(k, 20);
+  EXPECT_EQ(b, Behaviour::GoToGoalAvoid);
+}

@@ -8,6 +8,7 @@
 /// Pure C++: inputs are what the robot's navigation controller receives (sensor readings, the
 /// pose estimate of the position controller, failure flags), never ground truth.
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,26 @@ struct SensorHealth {
   [[nodiscard]] int failedRangefinders() const;
 };
 
+/// SensorHealth in fixed-size form, for ControllerOutput (returned every step without allocating).
+struct HealthSummary {
+  bool scanner_failed{false};
+  std::uint64_t rangefinder_failed_bits{0};  ///< bit k set: rangefinder k failed (k < 64)
+  int failed_rangefinders{0};                ///< n of alpha(n)
+  [[nodiscard]] bool rangefinderFailed(int k) const {
+    return k >= 0 && k < 64 && ((rangefinder_failed_bits >> k) & 1u) != 0;
+  }
+};
+[[nodiscard]] inline HealthSummary summarize(const SensorHealth& h) {
+  HealthSummary s;
+  s.scanner_failed = h.scanner_failed;
+  for (std::size_t k = 0; k < h.rangefinder_failed.size() && k < 64; ++k)
+    if (h.rangefinder_failed[k]) {
+      s.rangefinder_failed_bits |= std::uint64_t{1} << k;
+      ++s.failed_rangefinders;
+    }
+  return s;
+}
+
 /// Everything one control step consumes.
 struct ControllerInput {
   double t_s{0.0};
@@ -64,6 +85,7 @@ struct ControllerOutput {
   double speed_law_mps{0.0};                  ///< V of sub-behaviour 2 (before the share split)
   double vfh_direction_rad{0.0};              ///< VFH steering direction (body frame)
   bool vfh_blocked{false};                    ///< VFH found no free valley
+  HealthSummary health;                       ///< failure flags in force (detected OR forced via input.health)
 };
 
 }  // namespace ibis::control

@@ -20,12 +20,16 @@
 ///  - GoalReached: latched when the goal distance <= goal_reach_tolerance_m; command 0;
 ///  - Teleoperation (requestTeleoperation()): command = input.operator_command;
 ///  - Semiautonomy (default).
+/// Failure detection (failure_detection.h, params.detection) runs first in every step: the flags in
+/// force are the detected ones OR those forced through input.health; the sub-behaviours see the
+/// detector's filtered frame (out-of-envelope samples dropped) and the weights follow the flags.
 /// step() does not allocate after construction (buffers are sized from the robot build).
 #include <string>
 #include <vector>
 
 #include "ibis/control/braitenberg.h"
 #include "ibis/control/controller.h"
+#include "ibis/control/failure_detection.h"
 #include "ibis/control/params.h"
 #include "ibis/control/vfh.h"
 #include "ibis/control/wall_follow.h"
@@ -56,10 +60,25 @@ class IbisController {
   [[nodiscard]] const Braitenberg& braitenberg() const { return braitenberg_; }
   /// Obstacle points (body frame) used in the last semiautonomy step.
   [[nodiscard]] const std::vector<Vec2>& obstaclePoints() const { return points_; }
+  /// Failure flags used in the last step: detected (params.detection) OR forced by input.health.
+  [[nodiscard]] const SensorHealth& health() const { return health_; }
+  [[nodiscard]] const FailureDetector& detector() const { return detector_; }
+  /// Rangefinder hazards currently remembered (params.braitenberg.memory_*).
+  [[nodiscard]] std::size_t rememberedHazards() const { return memory_.size(); }
 
  private:
   [[nodiscard]] bool latched() const;
   [[nodiscard]] bool bearingClear(double bearing_rad, double goal_distance_m, bool scanner_ok) const;
+  /// health_ = detected OR forced; excluded_ = failed OR this sample dropped by the envelope filter.
+  void mergeHealth(const SensorHealth& forced);
+  /// Adds this step's holes and overhangs to the memory, forgets old or far ones, and appends the
+  /// remembered ones (body frame), then this step's convex rangefinder hazards, to points_.
+  void rememberHazards(const Pose2& X_WB, double t_s);
+
+  struct RememberedHazard {
+    Vec2 p_W;
+    double t_s;
+  };
 
   ControllerParams params_;
   SensorSuiteSpec build_;
@@ -68,6 +87,10 @@ class IbisController {
   Braitenberg braitenberg_;
   WaterTank tank_;
   std::vector<Vec2> points_;
+  FailureDetector detector_;
+  SensorHealth health_;
+  std::vector<bool> excluded_;  ///< rangefinders sub-behaviour 4 skips this step
+  std::vector<RememberedHazard> memory_;  ///< fixed capacity (kMemoryCapacity), no allocation per step
   Mode mode_{Mode::Semiautonomy};
   std::string teleop_reason_;
   bool has_last_t_{false};

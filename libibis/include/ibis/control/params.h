@@ -41,34 +41,57 @@ struct WeightSet {
 /// Sub-behaviour 1: turn toward the goal bearing (also the follow behaviours' direction).
 struct HeadingParams {
   double gain_per_s{1.0};        ///< K_psi: omega = K_psi * heading error
-  double omega_max_radps{0.8};   ///< saturation of omega
+  /// Saturation of omega. 1 rad/s (was 0.8): turns back toward the goal quickly enough after a
+  /// swerve to meet the next obstacle from the goal line; a skid-steer IBIS turns this in place.
+  double omega_max_radps{1.0};
 };
 
 /// Sub-behaviour 2: common speed V(goal distance, nearest obstacle distance).
 struct SpeedParams {
   double goal_slowdown_distance_m{3.0};      ///< V ramps down linearly inside this goal distance
   double obstacle_stop_distance_m{1.2};      ///< V = 0 when the nearest obstacle ahead is this close (from body origin)
-  double obstacle_slowdown_distance_m{6.0};  ///< V ramps down inside this distance
+  /// V ramps down inside this distance. 8 m (was 6): the robot starts braking for an obstacle on
+  /// its path while the VFH (d_max 6 m) has not yet swerved, so it arrives slow.
+  double obstacle_slowdown_distance_m{8.0};
   double corridor_half_width_m{0.75};        ///< path corridor: robot half width 0.425 + margin
   /// Share sigma of the forward speed carried by the avoidance sub-behaviours 3 and 4
   /// (u_2 = (1 - sigma) V, forward parts of u_3, u_4 = sigma V f_j). With c3* + c4* = 1 the
   /// nominal sum is V; a scanner failure drops the open-field speed to (1 - sigma + c4 sigma) V
   /// = 0.64 V for sigma = 0.6, the -37 % of the study's Sim 3 vmax.
   double avoid_speed_share{0.6};
+  /// "Distance to the nearest obstacle" also counts obstacles beside the path: the clearance c
+  /// from the footprint (half sizes below) to the nearest obstacle point ahead of the body centre
+  /// (scanner obstacle beams and remembered holes/overhangs; live rangefinder echoes slow through f_4)
+  /// scales V by m + (1 - m) clip(c / proximity_slowdown_m, 0, 1), m = proximity_speed_min, so
+  /// the robot slows while it threads past obstacles but never stops beside one.
+  /// 4 m / 0.3: passing obstacles a metre or two away the robot drives at about 0.5-0.8 m/s and
+  /// regains the 1.4 m/s cap only in the open (the study's Sim 1: "the closer the obstacles, the
+  /// more it slows", vmax / mean = 1.85).
+  double proximity_slowdown_m{4.0};
+  double proximity_speed_min{0.3};
+  double footprint_half_length_m{0.65};  ///< 1.3 m / 2
+  double footprint_half_width_m{0.425};  ///< 0.85 m / 2
 };
 
 /// Sub-behaviour 3: modified VFH+ on the raw scanner beams (paper.md §10.2-10.3).
 struct VfhParams {
   double sector_width_rad{deg2rad(5.0)};
   double span_rad{deg2rad(90.0)};      ///< histogram covers body directions [-span, +span]
-  double robot_radius_m{0.77};         ///< half-diagonal of the 1.3 x 0.85 m footprint
-  double safety_distance_m{0.3};       ///< r_rs = robot_radius + safety
+  /// r_rs = robot_radius + safety = 0.8 m (was 0.77 + 0.3): between the half width 0.425 m
+  /// (passing beside) and the half-diagonal 0.77 m (turning): with the half-diagonal plus 0.3 m
+  /// every 2-2.5 m gap of the paper scenario closed and the robot went round everything.
+  double robot_radius_m{0.6};
+  double safety_distance_m{0.2};
   double threshold_low{1.0};           ///< binary histogram hysteresis: free below
   double threshold_high{2.0};          ///< blocked above; in between: previous state
   double a{1.0};                       ///< magnitude m = a - b d^2 (clipped >= 0)
-  double b{1.0 / 64.0};
-  double d_max_m{8.0};                 ///< beams farther than this are ignored
-  double wide_valley_rad{deg2rad(40.0)};  ///< s_max: valleys wider than this are wide
+  double b{1.0 / 36.0};                ///< a - b d_max^2 = 0
+  /// Beams farther than this are ignored. 6 m (was 8): reacts to the next obstacle, not to the
+  /// one after it (obstacles ~5 m apart), so the robot swerves late and close, as reactive VFH+.
+  double d_max_m{6.0};
+  /// s_max: valleys wider than this are wide; the candidate sits s_max/2 inside the border.
+  /// 15 deg (was 40): a 20 deg offset put the robot 2-3 m off every obstacle seen at 6-8 m.
+  double wide_valley_rad{deg2rad(15.0)};
   double mu1{5.0}, mu2{2.0}, mu3{2.0};    ///< cost weights: target, heading, previous (mu1 > mu2 + mu3)
   double ground_tolerance_m{0.5};      ///< beam is an obstacle when shorter than ground range - tol
   double density_stop{6.0};            ///< h_m: polar density ahead that stops the VFH speed
@@ -76,7 +99,7 @@ struct VfhParams {
   /// omega_3 = K3 wrap(direction - target); K3 = K_psi / c3* so that c1 u_1 + c3 u_3 steers at
   /// the VFH direction with gain K_psi.
   double heading_gain_per_s{1.0 / 0.6};
-  double omega_max_radps{0.8 / 0.6};
+  double omega_max_radps{1.0 / 0.6};  ///< heading.omega_max_radps / c3*
 };
 
 /// Per-sensor Braitenberg weights (override of the yaw-derived default).
@@ -99,8 +122,18 @@ struct BraitenbergParams {
   double turn_gain{1.5};                    ///< default crossed weight = turn_gain * max(0, -/+ sin yaw) * max(cos yaw, side_weight)
   double side_weight{0.3};
   double centre_bias{0.6};                  ///< centre sensors also inhibit the left wheels (turn left on ties)
-  double turn_speed_mps{2.0};               ///< wheel speed scale of the crossed inhibition
+  /// Wheel speed scale of the crossed inhibition. 1.5 m/s (was 2): side units passing an obstacle
+  /// 1 m away no longer throw the robot off its course.
+  double turn_speed_mps{1.5};
   std::vector<BraitenbergSensorWeights> sensors;  ///< optional overrides by rangefinder name
+  /// Short-term memory of rangefinder hazards (world frame, from the pose estimate): a hole is
+  /// seen only while a unit's ground spot lies in it and an overhang only right in front, so
+  /// without memory the robot would forget them before it gets there (convex obstacles stay in
+  /// view as they come closer and are not remembered). Remembered hazards join
+  /// the obstacle points (speed, VFH histogram, WaterTank, follow). 0 s disables the memory.
+  double memory_time_s{20.0};
+  double memory_range_m{8.0};   ///< forget hazards farther than this from the robot
+  double memory_merge_m{0.25};  ///< a new hazard this close to a remembered one refreshes it
 };
 
 /// WaterTank behaviour switching (paper.md §3.6).
@@ -111,7 +144,9 @@ struct WaterTankParams {
   double leak_mps{0.1};
   double follow_capacity_factor{2.0};    ///< capacity multiplier while following an obstacle
   double leave_progress_m{0.5};          ///< leave follow when e < e_at_switch - this and the goal is clear
-  double front_blocked_distance_m{3.0};  ///< "obstacle ahead": nearest corridor obstacle closer than this
+  /// "Obstacle ahead": nearest corridor obstacle closer than this. 5 m (was 3): facing a wall the
+  /// robot stalls ~3-4 m short of it (speed law, VFH all blocked), which must still count as ahead.
+  double front_blocked_distance_m{5.0};
   double leave_max_bearing_rad{deg2rad(90.0)};  ///< goal bearing must be within this to be judged clear
   /// Same with the scanner failed: only the front rangefinders (+-25 deg) look there.
   double leave_max_bearing_no_scanner_rad{deg2rad(30.0)};
@@ -123,7 +158,9 @@ struct FollowParams {
   double distance_set_m{1.3};             ///< lateral distance from the body axis to the obstacle
   double gain_rad_per_m{0.6};
   double max_angle_rad{deg2rad(45.0)};
-  double front_turn_distance_m{2.5};      ///< obstacle ahead closer than this: turn away from it
+  /// Obstacle ahead closer than this: turn away from it. 4.5 m (was 2.5), for the same reason as
+  /// water_tank.front_blocked_distance_m: a follow behaviour must turn off a wall it stalled before.
+  double front_turn_distance_m{4.5};
   double front_turn_angle_rad{deg2rad(60.0)};
   double search_angle_rad{deg2rad(30.0)}; ///< obstacle lost: arc toward its side
   double look_ahead_m{3.0};               ///< side window along x_B
@@ -131,6 +168,19 @@ struct FollowParams {
   /// Own weight set: the follow direction replaces the goal bearing as the target of
   /// sub-behaviours 1 and 3; a lower c2 drives more slowly beside the obstacle.
   WeightSet weights{1.0, 0.7, 0.6, 0.4};
+};
+
+/// Failure detection of the environment sensors (paper.md §3.5; control/failure_detection.h).
+struct DetectionParams {
+  bool enabled{true};                     ///< false: only externally forced health flags count
+  double sentinel_m{0.01};                ///< the interface's failure flag in the data path (type 1)
+  double sentinel_tolerance_m{1e-6};
+  double scanner_sentinel_fraction{0.5};  ///< scanner failed when at least this fraction of beams reads the sentinel
+  double silence_timeout_periods{5.0};    ///< failed after this many sensor periods without a sample ...
+  double silence_margin_s{0.02};          ///< ... plus this margin
+  double startup_timeout_s{0.0};          ///< a sensor that never reported is failed after this (0: never)
+  int latch_after_out_of_envelope{0};     ///< consecutive out-of-envelope samples that flag a sensor (0: never)
+  int recovery_valid_samples{0};          ///< consecutive valid samples that clear a failure (0: never, the study)
 };
 
 struct ControllerParams {
@@ -147,6 +197,7 @@ struct ControllerParams {
   AlphaLaw alpha;
   WaterTankParams water_tank;
   FollowParams follow;
+  DetectionParams detection;
 };
 
 /// Parses and validates a controller map (unknown keys, out-of-range values -> ConfigError).

@@ -25,9 +25,18 @@ namespace ibis::control {
 /// V in [0, v_cap].
 [[nodiscard]] double speedLaw(double goal_distance_m, double nearest_obstacle_m, double v_cap_mps,
                               const SpeedParams& p);
+/// m + (1 - m) clip(c / proximity_slowdown_m, 0, 1): c = footprint clearance of the nearest
+/// obstacle beside or ahead of the robot (+inf: none), m = proximity_speed_min.
+[[nodiscard]] double proximitySpeedFactor(double clearance_m, const SpeedParams& p);
+/// V = V_cap g(e) min(h(d), proximitySpeedFactor(c)).
+[[nodiscard]] double speedLaw(double goal_distance_m, double nearest_obstacle_m, double nearest_clearance_m,
+                              double v_cap_mps, const SpeedParams& p);
 /// u_L2 = u_R2 = (1 - sigma) V.
 [[nodiscard]] WheelSpeeds speedWheels(double v_mps, const SpeedParams& p);
 
+/// Smallest distance from the footprint rectangle [-hl, hl] x [-hw, hw] (body frame) to a point
+/// with x_B >= 0 (beside or ahead; points behind the centre do not slow the robot); +inf if none.
+[[nodiscard]] double nearestClearance(const Vec2* points_B, std::size_t n, double half_length_m, double half_width_m);
 /// Nearest obstacle ahead in the corridor |y_B| <= half_width, x_B > 0: min x_B (+inf if none).
 [[nodiscard]] double nearestInCorridor(const Vec2* points_B, std::size_t n, double half_width_m);
 

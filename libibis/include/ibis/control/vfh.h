@@ -18,7 +18,8 @@
 /// target) relative to the target (zero in the open, so c1 u_1 + c3 u_3 steers at the VFH
 /// direction when K3 = K_psi / c3*), and a speed factor f_3 = (1 - min(h_ahead, h_m) / h_m),
 /// times narrow_speed_factor in a narrow valley. When every sector is blocked: f_3 = 0 and
-/// omega_3 = +-omega_max toward the side with the lower polar density (turn in place).
+/// omega_3 = +-omega_max toward the target's side when it is more than one sector off the
+/// heading, else toward the side with the lower polar density (turn in place).
 /// Wheels: u_L3 = sigma V f_3 - omega_3 B/2, u_R3 = sigma V f_3 + omega_3 B/2.
 #include <cstdint>
 #include <utility>

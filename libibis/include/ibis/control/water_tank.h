@@ -2,7 +2,10 @@
 /// WaterTank behaviour switching (paper.md §3.6). Each step
 ///   progress = e_{k-1} - e_k,  expected = k_exp v_ref dt,
 ///   W = max(0, W + max(0, expected - progress) - leak dt)
-/// (v_ref: the speed the robot would drive with no obstacle, V_cap g(e)). The tank fills while
+/// (v_ref: the speed the robot would drive with no obstacle, V_cap g(e)). While following an
+/// obstacle the progress is the distance driven, |speed| dt, instead: following has to lead away
+/// from the goal for a while (out of a U-shaped trap), so it counts as ineffective only when the
+/// robot stops making headway along the obstacle. The tank fills while
 /// the active behaviour makes too little progress toward the goal and overflows at its capacity
 /// (capacity * follow_capacity_factor while following an obstacle). On overflow:
 ///  - in GoToGoalAvoid, the qualitative situation picks the next behaviour: obstacle ahead and
@@ -23,6 +26,7 @@ struct Situation {
   bool obstacle_ahead{false};
   double goal_bearing_rad{0.0};  ///< body frame, positive left
   bool goal_bearing_clear{false};
+  double speed_mps{0.0};  ///< measured forward speed (the follow behaviours' progress)
 };
 
 class WaterTank {

@@ -2,6 +2,7 @@
 /// Descriptions of the IBIS sensors: what they are and where they sit on the body. Plain data,
 /// shared by the simulator (which produces readings) and the controller (which knows the robot's
 /// build, as the study's envelope filter does). Loaded from the robot file (experiments/robots/*.yaml).
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,12 @@ struct ScannerSpec {
   double noise_std_m{0.01};
   double rate_hz{20.0};
   [[nodiscard]] double beamAngle(int i) const { return -0.5 * fov_rad + i * fov_rad / (beams - 1); }
+  /// The point at `range_m` along beam i, in the body frame (the fan lies in the tilted plane).
+  /// Its z is the height above the ground under the robot: a ground return has z ~ 0.
+  [[nodiscard]] Vec3 beamPoint_B(int i, double range_m) const {
+    const double a = beamAngle(i);
+    return mount.position() + range_m * (mount.rotation() * Vec3(std::cos(a), std::sin(a), 0.0));
+  }
 };
 
 /// Single-beam laser rangefinder; pitch_rad > 0 tilts it down, < 0 up.

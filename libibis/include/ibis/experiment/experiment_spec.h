@@ -11,7 +11,9 @@
 ///   t_max_s: 100                           # the study's Tmax
 ///   dt_s: 0.01                             # simulation step (physics; sensors and controller run at their own rates)
 ///   faults: [{sensor: FR, type: comm_error, onset_s: 1.0}]   # optional, for every run (ibis/faults/fault_spec.h)
-///   operator: {start_mode: semiautonomy, teleop_file: drive.csv, abort_t_s: 60}   # all optional
+///   localisation: {mode: ekf}             # ekf (default: GPS/INS EKF) | ideal (ground truth), see localisation/gps_ins_ekf.h
+///   baseline: {type: path_tracker, planner: optimum}   # optional: drive a baseline instead of IBIS
+///   operator: {start_mode: semiautonomy, model: script, teleop_file: drive.csv, abort_t_s: 60}   # all optional
 ///   reference: {source: "Table 1", E_m2s: 8533, S_mps: 0.284, s_m: 28.2, T_s: 38.8, vmax_mps: 1.34, vmean_mps: 0.726}
 ///   runs: [{name: sim1, seed: 1, reference: {...}}]    # a run may carry its own reference
 #include <cstdint>
@@ -22,6 +24,8 @@
 
 #include "ibis/control/params.h"
 #include "ibis/faults/fault_spec.h"
+#include "ibis/localisation/gps_ins_ekf.h"
+#include "ibis/localisation/operator_model.h"
 #include "ibis/sensors/robot_file.h"
 #include "ibis/world/world.h"
 
@@ -40,10 +44,26 @@ struct RunSpec {
   std::vector<faults::FaultSpec> faults;      ///< the experiment's faults followed by the run's own
 };
 
+/// The operator: who drives in teleoperation (after a GPS handover, or from the start), and
+/// whether they abort the run at a scripted time.
 struct OperatorSpec {
   std::string start_mode{"semiautonomy"};  ///< semiautonomy | teleoperation
-  std::string teleop_file;                 ///< CSV t_s,left_mps,right_mps (resolved path), optional
+  localisation::OperatorModelSpec model;   ///< stop (default) | script (teleop_file) | drive_on
   std::optional<double> abort_t_s;         ///< the operator aborts the run at this time
+};
+
+/// Which controller drives the robot: the IBIS algorithm (default) or a baseline.
+struct BaselineSpec {
+  std::string type{"ibis"};        ///< ibis | path_tracker | mrpt_reactive
+  std::string planner{"optimum"};  ///< path_tracker: optimum (exact shortest path) | rrtstar | informed_rrtstar | prmstar | bitstar
+  double margin_m{0.1};            ///< path_tracker: clearance margin on top of the footprint's half-diagonal
+  double plan_time_s{0.5};         ///< path_tracker with an OMPL planner: time budget
+  std::uint64_t plan_iterations{0};  ///< ... or an iteration budget (reproducible); 0 = use the time
+  std::string mrpt_config_file;    ///< mrpt_reactive: the .ini (default experiments/baselines/reactive2d-ibis.ini)
+  double mrpt_yaw_rate_max_degps{60.0};
+  [[nodiscard]] std::string label() const {
+    return type == "path_tracker" ? "path_tracker(" + planner + ")" : type;
+  }
 };
 
 struct ExperimentSpec {
@@ -61,6 +81,8 @@ struct ExperimentSpec {
   std::optional<double> failure_t_s;
   std::vector<faults::FaultSpec> faults;  ///< `faults:` of the experiment (every run gets them)
   OperatorSpec op;
+  localisation::LocalisationParams localisation;
+  BaselineSpec baseline;
   std::optional<ReferenceIndices> reference;
   std::vector<RunSpec> runs;
 };

@@ -3,6 +3,7 @@
 /// driving the simulator through a CRobot2NavInterface) -> wheel commands -> simulator, at a fixed
 /// step, with the controller and every sensor at their own rates, until the goal is reached
 /// (e <= 0.5 m) or Tmax. Scored with the study's indices (metrics::computeIndices).
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -22,6 +23,9 @@ struct RunOutputs {
 
 struct RunResult {
   std::string name;
+  std::string controller{"ibis"};  ///< ibis, path_tracker(<planner>), mrpt_reactive
+  bool plan_found{true};           ///< path_tracker: a path was planned
+  double plan_length_m{std::numeric_limits<double>::quiet_NaN()};
   std::uint64_t seed{0};
   metrics::QualityIndices indices;
   int collisions{0};
@@ -36,6 +40,13 @@ struct RunResult {
   bool aborted{false};
   long control_steps{0};
   faults::DetectionScore detection;  ///< failure detection against the injected faults
+  double loc_rmse_m{0.0};            ///< localisation error of the estimate against ground truth
+  double loc_max_error_m{0.0};
+  double handover_t_s{0.0};          ///< first handover to teleoperation (NaN: none)
+  double handover_latency_s{0.0};    ///< handover time minus the first GPS fault onset (NaN: n/a)
+  std::string handover_reason;
+  double teleop_distance_m{0.0};     ///< ground-truth distance driven under teleoperation
+  double teleop_time_s{0.0};
 };
 
 /// Runs one run of `spec`. Deterministic: the same (spec, run) gives the same bytes in every file.

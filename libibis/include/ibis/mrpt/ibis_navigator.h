@@ -70,6 +70,8 @@ class IbisNavigator : public mrpt::nav::CWaypointsNavigator {
   void navigationStep() override;
   /// Hands over to the operator (teleoperation) from now on.
   void requestTeleoperation(const std::string& reason);
+  /// Returns control to the semiautonomy (e.g. the GPS recovered and the setting allows it).
+  void requestSemiautonomy();
   /// Writes one mrpt::nav::CLogFileRecord per step (navlog-viewer format) to `path`.
   void enableNavlog(const std::string& path);
 
