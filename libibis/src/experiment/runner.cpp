@@ -28,6 +28,10 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+/// min_clearance_m is searched within this radius (a run that never comes closer reports it):
+/// what matters is how close the robot came, and a small radius keeps the per-step check cheap.
+constexpr double kClearanceSearch_m = 5.0;
+
 Json finiteOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 /// The 11 scanner beams of the study's Fig. 4f: L-50, L-40, ..., L+50 (indices into the scan).
@@ -273,7 +277,7 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
     sim.step(robot.command(), dt);
     injector.apply(sim.sensors(), sim.time_s(), delivered);
     updateLocalisation();
-    min_clearance = std::min(min_clearance, sim.clearance_m());
+    min_clearance = std::min(min_clearance, sim.clearance_m(kClearanceSearch_m));
     const double e = goalDistance();
     acc.add(metrics::RunSample{sim.time_s(), e, std::abs(localiser.speed_mps())});
     if (e <= spec.controller.goal_reach_tolerance_m) break;

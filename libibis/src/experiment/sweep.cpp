@@ -510,7 +510,8 @@ std::string aggregateResults(const std::string& results_csv, const std::string& 
     return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
   };
   const std::vector<std::string> factors = {"world", "failed_sensors", "n_failed", "fault", "onset_s"};
-  const std::vector<std::string> metrics = {"E_m2s", "S_mps", "s_m", "T_s", "vmax_mps", "vmean_mps", "min_clearance_m"};
+  const std::vector<std::string> metrics = {"E_m2s", "S_mps", "s_m", "T_s", "vmax_mps", "vmean_mps", "min_clearance_m",
+                                           "handovers", "detected", "false_alarms"};
   // factor -> level -> (episodes, reached, collisions, metric accumulators); levels keep first-seen order
   struct Level {
     long episodes{0}, reached{0}, collisions{0};

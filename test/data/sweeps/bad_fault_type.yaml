@@ -1,0 +1,6 @@
+name: bad
+experiment: ../../../experiments/paper/sim1.yaml
+factors:
+  failed_sensors:
+    sets: [[FR]]
+  faults: [{type: melt}]

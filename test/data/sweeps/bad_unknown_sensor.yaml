@@ -1,0 +1,5 @@
+name: bad
+experiment: ../../../experiments/paper/sim1.yaml
+factors:
+  failed_sensors:
+    each_of: [FL, XX]
