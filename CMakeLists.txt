@@ -26,6 +26,7 @@ find_package(mrpt-maps REQUIRED)
 find_package(mrpt-io REQUIRED)
 find_package(ompl REQUIRED)         # planning module only: ${OMPL_INCLUDE_DIRS}, ${OMPL_LIBRARIES}
 find_package(mrpt-bayes REQUIRED)
+find_package(Ceres REQUIRED)       # ibis calibrate: least-squares fit of the controller gains
 
 # Revision baked into provenance.json
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

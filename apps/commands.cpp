@@ -12,6 +12,7 @@ void registerCommands(CLI::App& app, Commands& commands) {
   addPlanCommand(app, commands);
   addSweepCommand(app, commands);
   addCompareCommand(app, commands);
+  addCalibrateCommand(app, commands);
 }
 
 }  // namespace ibis::apps

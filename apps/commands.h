@@ -23,5 +23,6 @@ void addRunCommand(CLI::App& app, Commands& commands);
 void addPlanCommand(CLI::App& app, Commands& commands);
 void addSweepCommand(CLI::App& app, Commands& commands);
 void addCompareCommand(CLI::App& app, Commands& commands);
+void addCalibrateCommand(CLI::App& app, Commands& commands);
 
 }  // namespace ibis::apps

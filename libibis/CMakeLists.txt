@@ -60,4 +60,4 @@ target_link_libraries(ibis_mrpt PUBLIC ibis_sensors ibis_control
 ibis_module(ibis_experiment experiment)
 target_compile_definitions(ibis_experiment PRIVATE IBIS_VERSION="${PROJECT_VERSION}" IBIS_GIT_REVISION="${IBIS_GIT_REVISION}")
 target_link_libraries(ibis_experiment PUBLIC ibis_sensors ibis_control ibis_metrics ibis_mrpt ibis_faults ibis_localisation ibis_planning
-                      PRIVATE ibis_io yaml-cpp mrpt::nav mrpt::io mrpt::maps mrpt::kinematics)
+                      PRIVATE ibis_io yaml-cpp mrpt::nav mrpt::io mrpt::maps mrpt::kinematics Ceres::ceres)

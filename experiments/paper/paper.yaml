@@ -9,7 +9,10 @@ name: paper
 description: "The study's Simulations 1-3"
 world: ../../maps/paper.yaml
 robot: ../robots/ibis.yaml
-controller: ../controllers/ibis_default.yaml
+# The controller's free gains are fitted to Simulation 1 alone (`ibis calibrate experiments/paper/paper.yaml
+# --base experiments/controllers/ibis_default.yaml`; the file's header records the fit); sim2 and sim3
+# are then predictions. sim1.yaml keeps the default gains.
+controller: ../controllers/ibis_calibrated.yaml
 t_max_s: 100
 dt_s: 0.01
 runs:

@@ -94,7 +94,7 @@ struct CalibrationOptions {
   std::vector<std::string> params;   ///< empty: defaultCalibrationParams()
   std::vector<std::uint64_t> seeds;  ///< empty: {run.seed, run.seed + 1, run.seed + 2}
   int starts{4};
-  int max_iterations{12};            ///< per start (Ceres iterations)
+  int max_iterations{16};            ///< per start (Ceres iterations)
   double diff_step{0.04};            ///< central-difference step in normalised coordinates
   std::uint64_t start_seed{1};       ///< seeds the random start points
   /// Progress lines (one per Ceres iteration and per start); may be empty.
