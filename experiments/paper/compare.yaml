@@ -5,7 +5,7 @@ name: compare
 description: "IBIS against planned baselines and MRPT's reactive navigator, with and without the study's failures"
 world: ../../maps/paper.yaml
 robot: ../robots/ibis.yaml
-controller: ../controllers/ibis_default.yaml
+controller: ../controllers/ibis_calibrated.yaml   # as paper.yaml
 t_max_s: 100
 dt_s: 0.01
 runs:

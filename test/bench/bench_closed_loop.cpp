@@ -3,7 +3,7 @@
 //  - BM_IbisClosedLoop_Paper: the full ibis run of Simulation 1 (platform, every sensor, the IBIS
 //    navigator) through experiment::runOne, no output files.
 //  - BM_MrptReactiveNav_Paper: the baseline the README compares against, MRPT's own
-//    CReactiveNavigationSystem (PTG-based, test/data/mrpt/reactive2d-ibis.ini) driving MRPT's
+//    CReactiveNavigationSystem (PTG-based, experiments/baselines/reactive2d-ibis.ini) driving MRPT's
 //    CVehicleSimul_DiffDriven at 100 Hz, its obstacles a 101-beam horizontal scan of the same world.
 // Run: bench_closed_loop --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -26,6 +26,7 @@
 
 #include "ibis/experiment/experiment_spec.h"
 #include "ibis/experiment/runner.h"
+#include "ibis/mrpt/baselines.h"
 #include "ibis/sensors/robot_file.h"
 #include "ibis/world/contact.h"
 #include "ibis/world/raycast.h"
@@ -117,35 +118,6 @@ class PaperWorldRobot : public mrpt::nav::CRobot2NavInterfaceForSimulator_DiffDr
   std::vector<float> xs_, ys_, zs_;
 };
 
-// CReactiveNavigationSystem as shipped, with its delay-estimation time logger silenced (it prints
-// its table when destroyed, which would land in the timed loop and flood the benchmark output).
-class QuietReactiveNav : public mrpt::nav::CReactiveNavigationSystem {
- public:
-  explicit QuietReactiveNav(mrpt::nav::CRobot2NavInterface& robot) : CReactiveNavigationSystem(robot, false, false) {
-    m_timlog_delays.setMinLoggingLevel(mrpt::system::LVL_ERROR);
-  }
-};
-
-// The .ini with the robot's limits and shape prepended as @define lines (its header names them).
-std::string reactiveConfig(const robot::PlatformParams& p, const std::string& cache_dir) {
-  std::ifstream in(kSrc + "/experiments/baselines/reactive2d-ibis.ini");
-  if (!in) throw std::runtime_error("cannot read experiments/baselines/reactive2d-ibis.ini");
-  std::stringstream body;
-  body << in.rdbuf();
-  const double hx = 0.5 * p.length_m, hy = 0.5 * p.width_m;
-  std::ostringstream os;
-  // Same speed cap as the IBIS controller in semiautonomy (1.4 m/s); 60 deg/s yaw rate.
-  os << "@define ROBOT_MAX_V 1.4\n"
-     << "@define ROBOT_MAX_W 60\n"
-     << "@define NAV_MAX_REF_DIST 10.0\n"
-     << "@define SHAPE_XS " << -hx << " " << hx << " " << hx << " " << -hx << "\n"
-     << "@define SHAPE_YS " << hy << " " << hy << " " << -hy << " " << -hy << "\n"
-     << body.str();
-  mrpt::config::CConfigFileMemory cfg(os.str());
-  cfg.write("CAbstractPTGBasedReactive", "ptg_cache_files_directory", cache_dir);
-  return cfg.getContent();
-}
-
 struct MrptRunResult {
   double sim_s{0.0};
   long steps{0};
@@ -155,7 +127,7 @@ struct MrptRunResult {
 };
 
 MrptRunResult runMrptReactive(const world::World& world, const sensors::RobotDescription& robot,
-                              const std::string& config, const world::ContactChecker& contact,
+                              const std::string& cache_dir, const world::ContactChecker& contact,
                               benchmark::State& state) {
   constexpr double kTmax_s = 100.0;
   constexpr double kStep_s = 0.01;          // 100 Hz: navigationStep + simulateOneTimeStep
@@ -169,11 +141,11 @@ MrptRunResult runMrptReactive(const world::World& world, const sensors::RobotDes
   sim.setDelayModelParams(robot.platform.wheel_lag_tau_s, 0.0);
   sim.setCurrentGTPose(mrpt::math::TPose2D(world.start.x_m, world.start.y_m, world.start.yaw_rad));
   PaperWorldRobot iface(sim, world, robot.sensors.scanner);
-  QuietReactiveNav nav(iface);
-  nav.setVerbosityLevel(mrpt::system::LVL_ERROR);
-  iface.setVerbosityLevel(mrpt::system::LVL_ERROR);
-  nav.loadConfigFile(mrpt::config::CConfigFileMemory(config));
-  nav.initialize();
+  // The same factory the experiment runner uses for its mrpt_reactive baseline: the IBIS speed
+  // cap (1.4 m/s), 60 deg/s, the 1.3 x 0.85 m body.
+  const auto nav_owner = mrptnav::makeMrptReactiveNavigator(
+      iface, robot.platform, 1.4, 60.0, kSrc + "/experiments/baselines/reactive2d-ibis.ini", cache_dir);
+  mrpt::nav::CAbstractNavigator& nav = *nav_owner;
   mrpt::nav::CAbstractNavigator::TNavigationParams np;
   np.target.target_coords = mrpt::math::TPose2D(world.goal_m.x(), world.goal_m.y(), 0.0);
   np.target.targetAllowedDistance = kTargetAllowed_m;
@@ -208,14 +180,13 @@ void BM_MrptReactiveNav_Paper(benchmark::State& state) {
   const world::ContactChecker contact(world);
   const std::filesystem::path cache = std::filesystem::temp_directory_path() / "ibis_bench_ptg_cache";
   std::filesystem::create_directories(cache);
-  const std::string config = reactiveConfig(robot.platform, cache.string());
 
   const int previous_clock = static_cast<int>(mrpt::Clock::getActiveClock());
   mrpt::Clock::setActiveClock(mrpt::Clock::Simulated);
   double sim_s = 0.0;
   MrptRunResult last;
   for (auto _ : state) {
-    last = runMrptReactive(world, robot, config, contact, state);
+    last = runMrptReactive(world, robot, cache.string(), contact, state);
     sim_s += last.sim_s;
   }
   mrpt::Clock::setActiveClock(static_cast<mrpt::Clock::Source>(previous_clock));
