@@ -39,6 +39,7 @@ void IbisController::reset() {
   mode_ = Mode::Semiautonomy;
   teleop_reason_.clear();
   has_last_t_ = false;
+  deflect_side_ = 0;
   detector_.reset();
   health_.scanner_failed = false;
   std::fill(health_.rangefinder_failed.begin(), health_.rangefinder_failed.end(), false);
@@ -89,7 +90,40 @@ bool IbisController::bearingClear(double bearing_rad, double e_m, bool scanner_o
   return true;
 }
 
-void IbisController::rememberHazards(const Pose2& X_WB, double t_s) {
+double IbisController::rangefinderTarget(double bearing_rad, double e_m) {
+  // Without the scanner there is no VFH to bend the goal heading round an obstacle: sub-behaviour 1
+  // steers straight at the goal while sub-behaviour 4 (weight c4 alpha < c1) turns away, and the two
+  // cancel into a standstill in front of the obstacle. Steer instead for the free direction nearest
+  // the goal bearing, judged on the rangefinder hazards seen and remembered; keep turning to the side
+  // chosen before so that the robot does not swing between the two sides of one obstacle.
+  const double reach = std::min(e_m, params_.water_tank.clear_check_distance_m);
+  auto clear = [&](double a) {
+    const Vec2 u(std::cos(a), std::sin(a));
+    for (const Vec2& p : points_) {
+      const double along = p.dot(u), lateral = std::fabs(u.x() * p.y() - u.y() * p.x());
+      if (along > 0.0 && along < reach && lateral <= params_.speed.corridor_half_width_m) return false;
+    }
+    return true;
+  };
+  if (clear(bearing_rad)) {
+    deflect_side_ = 0;
+    return bearing_rad;
+  }
+  constexpr double kStep = 5.0 * kPi / 180.0;
+  constexpr int kSteps = 36;  // up to 180 deg either way
+  const int first = deflect_side_ != 0 ? deflect_side_ : 1;
+  for (int i = 1; i <= kSteps; ++i)
+    for (int side : {first, -first}) {
+      const double a = bearing_rad + side * i * kStep;
+      if (clear(a)) {
+        deflect_side_ = side;
+        return wrapAngle(a);
+      }
+    }
+  return bearing_rad;  // boxed in: sub-behaviour 4 alone decides
+}
+
+void IbisController::rememberHazards(const Pose2& X_WB, double t_s, bool remember_convex) {
   const BraitenbergParams& bp = params_.braitenberg;
   if (!(bp.memory_time_s > 0.0)) {  // no memory: this step's hazards only
     for (int k = 0; k < braitenberg_.sensors(); ++k)
@@ -99,7 +133,11 @@ void IbisController::rememberHazards(const Pose2& X_WB, double t_s) {
   for (int k = 0; k < braitenberg_.sensors(); ++k) {
     const HazardKind kind = braitenberg_.hazard(k).kind;
     if (kind == HazardKind::None) continue;
-    if (kind == HazardKind::Convex) continue;  // stays in view as it comes closer: not remembered
+    // With the scanner working a convex obstacle stays in its view as it comes closer: not
+    // remembered. Without it the narrow rangefinder beams lose the obstacle as soon as the robot
+    // turns away (the 55 deg gap between FL/FR and SL/SR), and the robot then turns its corner
+    // into it: remember it too.
+    if (kind == HazardKind::Convex && !remember_convex) continue;
     const Vec2 p_W = X_WB.transformPoint(braitenberg_.hazard(k).point_B);
     auto near = std::find_if(memory_.begin(), memory_.end(), [&](const RememberedHazard& m) {
       return (m.p_W - p_W).squaredNorm() <= bp.memory_merge_m * bp.memory_merge_m;
@@ -178,7 +216,7 @@ ControllerOutput IbisController::step(const ControllerInput& in) {
   }
   braitenberg_.classify(frame != nullptr ? frame->ranges : kNoRanges, excluded_);
   const std::size_t n_scan = points_.size();
-  rememberHazards(in.X_WB_estimate, in.t_s);
+  rememberHazards(in.X_WB_estimate, in.t_s, !scanner_ok);
   const std::size_t n_vfh = n_scan + memory_.size();  // scanner beams + remembered holes/overhangs
 
   // --- sub-behaviour 2: speed
@@ -199,6 +237,20 @@ ControllerOutput IbisController::step(const ControllerInput& in) {
   s.goal_bearing_rad = bearing;
   s.goal_bearing_clear = bearingClear(bearing, e, scanner_ok);
   s.speed_mps = in.speed_mps;
+  if (!scanner_ok) {
+    // The rangefinder-only robot may have stalled beside an obstacle the goal lies behind (a side
+    // echo): the goal bearing then names the wrong side to follow it on. Use the nearest hazard's side.
+    double best = std::numeric_limits<double>::infinity();
+    for (const Vec2& p : points_) {
+      if (p.x() < -sp.footprint_half_length_m) continue;
+      const double c = std::hypot(std::max(0.0, std::fabs(p.x()) - sp.footprint_half_length_m),
+                                  std::max(0.0, std::fabs(p.y()) - sp.footprint_half_width_m));
+      if (c < best) {
+        best = c;
+        s.obstacle_side = p.y() >= 0.0 ? 1 : -1;
+      }
+    }
+  }
   const Behaviour beh = tank_.update(e, v_cap * goalSpeedFactor(e, sp), dt, s);
   out.behaviour = beh;
   out.water_tank_level = tank_.level();
@@ -208,6 +260,8 @@ ControllerOutput IbisController::step(const ControllerInput& in) {
   if (beh != Behaviour::GoToGoalAvoid)
     target = followDirection(followSide(beh), points_.data(), points_.size(), params_.follow, sp.corridor_half_width_m)
                  .direction_rad;
+  else if (!scanner_ok)
+    target = rangefinderTarget(bearing, e);
 
   // --- sub-behaviours
   const double v_share = sp.avoid_speed_share * V;

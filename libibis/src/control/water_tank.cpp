@@ -7,6 +7,8 @@ namespace ibis::control {
 
 Behaviour WaterTank::select(const Situation& s) {
   if (!s.obstacle_ahead) return Behaviour::GoToGoalAvoid;
+  // Keep a known obstacle on its own side: following it from the other side turns the robot into it.
+  if (s.obstacle_side != 0) return s.obstacle_side > 0 ? Behaviour::FollowObstacleLeft : Behaviour::FollowObstacleRight;
   return s.goal_bearing_rad <= 0.0 ? Behaviour::FollowObstacleLeft : Behaviour::FollowObstacleRight;
 }
 

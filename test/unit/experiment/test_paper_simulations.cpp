@@ -53,6 +53,8 @@ TEST(PaperSimulations, Simulation3DetectsTheScannerAndDrivesOnRangefinders) {
   EXPECT_EQ(r.detection.detected, 1);
   EXPECT_NEAR(r.detection.latency_mean_s, 0.0, 0.051);
   EXPECT_EQ(r.collisions, 0) << "with c3 = 0 the rangefinders and bumpers must still keep the body clear";
+  EXPECT_FALSE(r.emergency_stop) << "no bumper contact either";
+  EXPECT_TRUE(r.indices.reached) << "the study's robot reaches the goal on its rangefinders alone";
   // c3 + c4 = 0.4 after the failure: the robot is slower than the nominal cap.
   EXPECT_LT(r.indices.vmax_mps, 0.8 * spec.controller.semiautonomy_speed_max_mps);
 }

@@ -73,7 +73,10 @@ class IbisController {
   void mergeHealth(const SensorHealth& forced);
   /// Adds this step's holes and overhangs to the memory, forgets old or far ones, and appends the
   /// remembered ones (body frame), then this step's convex rangefinder hazards, to points_.
-  void rememberHazards(const Pose2& X_WB, double t_s);
+  /// remember_convex: also remember convex obstacles (scanner failed: the rangefinders lose them).
+  void rememberHazards(const Pose2& X_WB, double t_s, bool remember_convex);
+  /// Goal-heading target for the scanner-failed robot: the free direction nearest the goal bearing.
+  [[nodiscard]] double rangefinderTarget(double bearing_rad, double goal_distance_m);
 
   struct RememberedHazard {
     Vec2 p_W;
@@ -94,6 +97,7 @@ class IbisController {
   Mode mode_{Mode::Semiautonomy};
   std::string teleop_reason_;
   bool has_last_t_{false};
+  int deflect_side_{0};  ///< side rangefinderTarget last turned to (+1 left, -1 right, 0 none)
   double last_t_s_{0.0};
 };
 

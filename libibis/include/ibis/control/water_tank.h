@@ -27,6 +27,8 @@ struct Situation {
   double goal_bearing_rad{0.0};  ///< body frame, positive left
   bool goal_bearing_clear{false};
   double speed_mps{0.0};  ///< measured forward speed (the follow behaviours' progress)
+  /// Side of the nearest obstacle when known (+1 left, -1 right); 0: choose the side from the goal bearing.
+  int obstacle_side{0};
 };
 
 class WaterTank {
