@@ -81,7 +81,7 @@ std::string formatComparisonMarkdown(const ExperimentSpec& spec, const std::vect
   std::ostringstream os;
   for (const RunComparison& rc : cmp) {
     os << "\n### " << spec.name << " / " << rc.run << " (optimum " << cell(rc.optimum_length_m, 2) << " m, "
-       << cell(rc.optimum_time_s, 1) << " s at " << spec.controller.semiautonomy_speed_max_mps << " m/s)\n\n";
+       << cell(rc.optimum_time_s, 1) << " s at the " << cell(spec.controller.semiautonomy_speed_max_mps, 2) << " m/s cap)\n\n";
     os << "| controller | E [m²s] | S [m/s] | s [m] | T [s] | vmax [m/s] | v̄ [m/s] | reached | collisions | min clearance [m] | s / optimum | T / optimum |\n";
     os << "|---|---:|---:|---:|---:|---:|---:|:---:|---:|---:|---:|---:|\n";
     for (const ComparisonRow& r : rc.rows) {
