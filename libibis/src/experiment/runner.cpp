@@ -281,12 +281,25 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
     const double e = goalDistance();
     acc.add(metrics::RunSample{sim.time_s(), e, std::abs(localiser.speed_mps())});
     if (e <= spec.controller.goal_reach_tolerance_m) break;
+    // A latched emergency stop with the robot at rest ends the motion for good: the robot stands
+    // still until Tmax. The rest of the run is not simulated; the indices count it as the study
+    // defines them (e at its last value, v = 0, over [0, Tmax]). This saves a large share of a
+    // failure sweep, in which runs that end at a bumper stop would otherwise simulate to Tmax.
+    if (result.emergency_stop && sim.truth().left_wheel_mps == 0.0 && sim.truth().right_wheel_mps == 0.0) {
+      for (long j = k + 1; j < max_steps && !acc.done(); ++j) acc.add(metrics::RunSample{(j + 1) * dt, e, 0.0});
+      result.stopped_at_s = sim.time_s();
+      break;
+    }
   }
 
   result.indices = acc.finish();
   result.collisions = sim.collisions();
   result.min_clearance_m = min_clearance;
   result.duration_s = sim.time_s();
+  if (std::isfinite(result.stopped_at_s)) {  // the robot stood still, e-stopped, until Tmax
+    result.duration_s = max_steps * dt;
+    result.mode_time_s[control::toString(control::Mode::EmergencyStop)] += result.duration_s - result.stopped_at_s;
+  }
   result.final_goal_distance_m = goalDistance();
   result.detection = scorer.finish();
   const auto loc = loc_metrics.summary();
@@ -323,6 +336,7 @@ std::string summaryJson(const RunResult& r) {
   j["duration_s"] = r.duration_s;
   j["final_goal_distance_m"] = r.final_goal_distance_m;
   j["emergency_stop"] = r.emergency_stop;
+  j["stopped_at_s"] = finiteOrNull(r.stopped_at_s);
   j["aborted"] = r.aborted;
   j["handovers"] = r.handovers;
   j["behaviour_switches"] = r.behaviour_switches;

@@ -37,6 +37,8 @@ struct RunResult {
   int behaviour_switches{0};
   int handovers{0};                ///< switches from semiautonomy to teleoperation
   bool emergency_stop{false};
+  /// Time of the latched emergency stop at which the simulation stopped (NaN: ran to the end).
+  double stopped_at_s{std::numeric_limits<double>::quiet_NaN()};
   bool aborted{false};
   long control_steps{0};
   faults::DetectionScore detection;  ///< failure detection against the injected faults
