@@ -83,7 +83,10 @@ TeleopScript TeleopScript::parseString(const std::string& text, const std::strin
 }
 
 WheelSpeeds TeleopScript::commandAt(double t_s) const {
-  const auto it = std::upper_bound(t_s_.begin(), t_s_.end(), t_s);  // first row with t > t_s
+  // A row counts from its time on; 1 ns of slack so that a simulation clock accumulated in steps
+  // (9.9999999999 for 10 s) does not hold the previous command for one more control period.
+  constexpr double kTimeSlack_s = 1e-9;
+  const auto it = std::upper_bound(t_s_.begin(), t_s_.end(), t_s + kTimeSlack_s);  // first row with t > t_s
   if (it == t_s_.begin()) return {};
   return cmd_[static_cast<std::size_t>(it - t_s_.begin() - 1)];
 }

@@ -53,17 +53,21 @@ class TimeseriesWriter {
  public:
   TimeseriesWriter(const std::string& path, const SensorSuiteSpec& spec) : out_(path), beams_(figureBeams(spec.scanner)) {
     out_ << std::setprecision(6);
-    out_ << "t_s,x_m,y_m,yaw_rad,est_x_m,est_y_m,est_yaw_rad,speed_mps,goal_distance_m,goal_heading_error_rad,nearest_obstacle_m";
+    out_ << "t_s,x_m,y_m,yaw_rad,est_x_m,est_y_m,est_yaw_rad,est_std_x_m,est_std_y_m,est_std_yaw_rad,loc_error_m,"
+            "speed_mps,goal_distance_m,goal_heading_error_rad,nearest_obstacle_m";
     for (int j = 1; j <= 4; ++j) out_ << ",u_L" << j << "_mps,u_R" << j << "_mps";
     out_ << ",u_L_mps,u_R_mps,wheel_L_mps,wheel_R_mps,c1,c2,c3,c4,water_tank,behaviour,mode";
     for (const auto& b : beams_) out_ << ",scan_" << b.first << "_m";
     for (const auto& r : spec.rangefinders) out_ << ",rf_" << r.name << "_m";
     out_ << ",bumper_contact,body_contact,scanner_failed,rangefinders_failed,faults_active\n";
   }
-  void write(double t_s, const robot::PlatformState& truth, const Pose2& estimate, const control::ControllerOutput& o,
-             const SensorFrame& f, std::uint64_t faults_active_mask, bool body_contact) {
+  void write(double t_s, const robot::PlatformState& truth, const Pose2& estimate, const Eigen::Matrix3d& cov,
+             const control::ControllerOutput& o, const SensorFrame& f, std::uint64_t faults_active_mask,
+             bool body_contact) {
     out_ << t_s << ',' << truth.X_WB.x_m << ',' << truth.X_WB.y_m << ',' << truth.X_WB.yaw_rad << ',' << estimate.x_m
-         << ',' << estimate.y_m << ',' << estimate.yaw_rad << ',' << truth.v_mps
+         << ',' << estimate.y_m << ',' << estimate.yaw_rad << ',' << std::sqrt(std::max(0.0, cov(0, 0))) << ','
+         << std::sqrt(std::max(0.0, cov(1, 1))) << ',' << std::sqrt(std::max(0.0, cov(2, 2))) << ','
+         << (estimate.position() - truth.X_WB.position()).norm() << ',' << truth.v_mps
          << ',' << o.goal_distance_m << ',' << o.goal_heading_error_rad << ',' << o.nearest_obstacle_m;
     for (int j = 0; j < 4; ++j) out_ << ',' << o.sub_behaviour[j].left_mps << ',' << o.sub_behaviour[j].right_mps;
     out_ << ',' << o.command.left_mps << ',' << o.command.right_mps << ',' << truth.left_wheel_mps << ','
@@ -270,7 +274,9 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
         prev_mode = o.mode;
         scorer.step(t, o.health.scanner_failed, detectedRangefinders(o.health, spec.robot.sensors.rangefinders.size()));
         loc_metrics.add(t, localiser.estimate(), sim.truth().X_WB, o.mode == control::Mode::Teleoperation);
-        if (ts) ts->write(t, sim.truth(), localiser.estimate(), o, delivered, injector.activeMask(t), sim.inContact());
+        if (ts)
+          ts->write(t, sim.truth(), localiser.estimate(), localiser.covariance(), o, delivered, injector.activeMask(t),
+                    sim.inContact());
       }
     }
     if (rawlog) rawlog->writeFrame(delivered, spec.robot.sensors, sim.truth().X_WB, t);

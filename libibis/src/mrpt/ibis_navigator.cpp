@@ -60,8 +60,14 @@ void IbisNavigator::navigateTo(const Vec2& goal_W, double allowed_distance_m) {
   navigateWaypoints(seq);
 }
 
-void IbisNavigator::requestTeleoperation(const std::string& reason) { controller_->requestTeleoperation(reason); }
-void IbisNavigator::requestSemiautonomy() { controller_->requestSemiautonomy(); }
+void IbisNavigator::requestTeleoperation(const std::string& reason) {
+  teleoperation_reason_ = reason;  // survives the controller reset of a new navigation
+  controller_->requestTeleoperation(reason);
+}
+void IbisNavigator::requestSemiautonomy() {
+  teleoperation_reason_.reset();
+  controller_->requestSemiautonomy();
+}
 
 void IbisNavigator::navigationStep() {
   mrpt::nav::CWaypointsNavigator::navigationStep();
@@ -78,6 +84,9 @@ void IbisNavigator::updateCurrentPoseAndSpeeds() {
 
 void IbisNavigator::onStartNewNavigation() {
   controller_->reset();
+  // A handover requested before the navigation started (e.g. a run that starts in teleoperation)
+  // still holds: the operator, not the semiautonomy, drives.
+  if (teleoperation_reason_) controller_->requestTeleoperation(*teleoperation_reason_);
   has_output_ = false;
 }
 

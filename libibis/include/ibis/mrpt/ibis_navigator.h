@@ -96,6 +96,7 @@ class IbisNavigator : public mrpt::nav::CWaypointsNavigator {
   control::ControllerOutput last_output_;
   bool has_output_{false};
   bool latch_error_{false};
+  std::optional<std::string> teleoperation_reason_;  ///< set while the operator is in charge
   int steps_{0};
   Vec2 goal_W_{0.0, 0.0};
   SensorFrame fallback_frame_;  ///< built from senseObstacles() for plain CRobot2NavInterfaces
