@@ -6,7 +6,7 @@
 
 function(ibis_module name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
-  add_library(${name} STATIC ${srcs} ${CMAKE_CURRENT_SOURCE_DIR}/src/module_anchor.cpp)
+  add_library(${name} STATIC ${srcs})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)

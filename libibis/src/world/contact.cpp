@@ -113,23 +113,32 @@ void ContactChecker::forCells(int ix0, int ix1, int iy0, int iy1, std::uint32_t 
   }
 }
 
+namespace {
+
+/// Whether the footprint rectangle r (body height height_m) touches obstacle `id` (kind << 28 | index):
+/// boxes and cylinders whose vertical extent meets [0, height_m], or a pit under the body's centre.
+bool overlaps(const World& world, std::uint32_t id, const detail::OrientedRect& r, double height_m) {
+  const std::uint32_t kind = id >> 28, i = id & kIndexMask;
+  if (kind == kBox) {
+    const Box& b = world.boxes[i];
+    return heightRelevant(b.z_min_m, b.height_m, height_m) && detail::rectsOverlap(r, boxRect(b));
+  }
+  if (kind == kCyl) {
+    const Cylinder& c = world.cylinders[i];
+    return heightRelevant(c.z_min_m, c.height_m, height_m) &&
+           detail::pointRectDistance(r, c.centre_m.x(), c.centre_m.y()) <= c.radius_m + 1e-9;
+  }
+  return detail::pointInRect(holeRect(world.holes[i]), r.cx, r.cy);
+}
+
+}  // namespace
+
 std::vector<Contact> ContactChecker::contacts(const Pose2& X_WB, const Footprint& fp) const {
   std::vector<Contact> out;
   const detail::OrientedRect r = footprintRect(X_WB, fp);
   auto test = [&](std::uint32_t id) {
-    const std::uint32_t kind = id >> 28, i = id & kIndexMask;
-    bool hit = false;
-    if (kind == kBox) {
-      const Box& b = world_.boxes[i];
-      hit = heightRelevant(b.z_min_m, b.height_m, fp.height_m) && detail::rectsOverlap(r, boxRect(b));
-    } else if (kind == kCyl) {
-      const Cylinder& c = world_.cylinders[i];
-      hit = heightRelevant(c.z_min_m, c.height_m, fp.height_m) &&
-            detail::pointRectDistance(r, c.centre_m.x(), c.centre_m.y()) <= c.radius_m + 1e-9;
-    } else {
-      hit = detail::pointInRect(holeRect(world_.holes[i]), r.cx, r.cy);
-    }
-    if (hit) out.push_back(Contact{static_cast<int>(kind), static_cast<int>(i)});
+    if (overlaps(world_, id, r, fp.height_m))
+      out.push_back(Contact{static_cast<int>(id >> 28), static_cast<int>(id & kIndexMask)});
   };
   for (std::uint32_t id : outside_) test(id);
   double ex, ey;
@@ -148,20 +157,7 @@ bool ContactChecker::inContact(const Pose2& X_WB, const Footprint& fp) const {
   // Same tests as contacts(), without building the list.
   const detail::OrientedRect r = footprintRect(X_WB, fp);
   bool any = false;
-  auto test = [&](std::uint32_t id) {
-    if (any) return;
-    const std::uint32_t kind = id >> 28, i = id & kIndexMask;
-    if (kind == kBox) {
-      const Box& b = world_.boxes[i];
-      any = heightRelevant(b.z_min_m, b.height_m, fp.height_m) && detail::rectsOverlap(r, boxRect(b));
-    } else if (kind == kCyl) {
-      const Cylinder& c = world_.cylinders[i];
-      any = heightRelevant(c.z_min_m, c.height_m, fp.height_m) &&
-            detail::pointRectDistance(r, c.centre_m.x(), c.centre_m.y()) <= c.radius_m + 1e-9;
-    } else {
-      any = detail::pointInRect(holeRect(world_.holes[i]), r.cx, r.cy);
-    }
-  };
+  auto test = [&](std::uint32_t id) { any = any || overlaps(world_, id, r, fp.height_m); };
   for (std::uint32_t id : outside_) test(id);
   if (any) return true;
   double ex, ey;
