@@ -329,3 +329,19 @@ TEST(IbisControllerTest, ClosedLoopPaperLikeWorldUnderFailures) {
   EXPECT_GE(r1.vmax_mps, r2.vmax_mps);
   EXPECT_LT(r3.vmax_mps, 0.65 * 1.4 + 1e-9);  // c3 = 0: top speed (0.4 + 0.4 * 0.6) V_cap
 }
+
+TEST(IbisControllerTest, ScannerFailedGoalHeadingSteersForTheClearDirection) {
+  // With the scanner failed (c3 = 0) nothing else steers around an obstacle on the line to the
+  // goal: sub-behaviour 1 aims at the clear direction nearest the goal bearing instead of the goal
+  // itself, so it turns the same way as the Braitenberg map. Obstacle ahead, slightly right.
+  Fixture fx;
+  fx.in.health.scanner_failed = true;
+  IbisController ctrl(fx.params, fx.build, kTrack);
+  sense(fx.build, Pose2{}, {Cylinder{Vec2(2.6, -0.2), 0.45, 1.2}}, fx.frame);
+  ASSERT_TRUE(fx.frame.ranges[test::kFC].echo) << "the centre rangefinder must see the cylinder";
+  fx.in.goal_W = Vec2(20.0, 0.0);  // straight ahead: the plain goal heading would not turn at all
+  const ControllerOutput out = ctrl.step(fx.in);
+  EXPECT_DOUBLE_EQ(out.weights[2], 0.0);
+  EXPECT_GT(out.sub_behaviour[0].right_mps - out.sub_behaviour[0].left_mps, 0.05) << "turns left, away from it";
+  EXPECT_GT(out.command.right_mps, out.command.left_mps);
+}
