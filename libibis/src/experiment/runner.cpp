@@ -131,9 +131,9 @@ std::vector<Vec2> plannedPath(const ExperimentSpec& spec, RunResult& result) {
   return path;
 }
 
-std::vector<bool> detectedRangefinders(const control::HealthSummary& h, std::size_t n) {
-  std::vector<bool> out(n);
-  for (std::size_t k = 0; k < n; ++k) out[k] = h.rangefinderFailed(static_cast<int>(k));
+/// The detected rangefinder flags as the scorer takes them (into a buffer kept across steps).
+const std::vector<bool>& detectedRangefinders(const control::HealthSummary& h, std::vector<bool>& out) {
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = h.rangefinderFailed(static_cast<int>(k));
   return out;
 }
 
@@ -240,6 +240,7 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
   control::Behaviour prev_beh = control::Behaviour::GoToGoalAvoid;
   double control_period = control_every * dt;
   control::ControllerOutput baseline_out;
+  std::vector<bool> rangefinder_flags(spec.robot.sensors.rangefinders.size());
 
   // The indices use what the robot knows (the estimate), as the study's controller computed them;
   // safety (collisions, clearance) uses ground truth.
@@ -272,7 +273,7 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
         if (o.mode == control::Mode::Aborted) result.aborted = true;
         prev_beh = o.behaviour;
         prev_mode = o.mode;
-        scorer.step(t, o.health.scanner_failed, detectedRangefinders(o.health, spec.robot.sensors.rangefinders.size()));
+        scorer.step(t, o.health.scanner_failed, detectedRangefinders(o.health, rangefinder_flags));
         loc_metrics.add(t, localiser.estimate(), sim.truth().X_WB, o.mode == control::Mode::Teleoperation);
         if (ts)
           ts->write(t, sim.truth(), localiser.estimate(), localiser.covariance(), o, delivered, injector.activeMask(t),

@@ -57,18 +57,10 @@ class SimRobotInterface final : public mrpt::nav::CRobot2NavInterface, public mr
   }
   /// The scanner's returns as robot-frame points, for navigators that only read obstacles (MRPT's
   /// reactive navigator). Ground returns of the down-tilted fan are not obstacles: only points at
-  /// least kObstacleMinHeight_m above the ground are reported.
+  /// least mrptnav::kObstacleMinHeight_m above the ground are reported.
   bool senseObstacles(mrpt::maps::CSimplePointsMap& obstacles, mrpt::system::TTimeStamp& timestamp) override {
-    constexpr double kObstacleMinHeight_m = 0.10;
     obstacles.clear();
-    const auto& sc = sim_.robot().sensors.scanner;
-    const auto& scan = delivered_.scan;
-    for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
-      if (!scan.valid[i]) continue;
-      const Vec3 p = sc.beamPoint_B(static_cast<int>(i), scan.range_m[i]);
-      if (p.z() < kObstacleMinHeight_m) continue;
-      obstacles.insertPoint(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
-    }
+    mrptnav::appendObstaclePoints(sim_.robot().sensors.scanner, delivered_.scan, obstacles);
     timestamp = mrpt::Clock::now();
     return true;
   }

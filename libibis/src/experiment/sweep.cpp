@@ -14,7 +14,6 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
-#include <set>
 #include <sstream>
 
 #include "ibis/faults/fault_spec.h"
@@ -26,7 +25,8 @@ namespace {
 
 // ------------------------------------------------------------------------------ spec loading
 
-std::vector<std::vector<std::string>> expandFailureSets(const io::Node& f, const std::set<std::string>& known) {
+std::vector<std::vector<std::string>> expandFailureSets(const io::Node& f,
+                                                       const std::map<std::string, std::string>& known) {
   f.allowKeys({"each_of", "subsets_of", "k_subsets_of", "sets", "include_nominal"});
   int forms = 0;
   for (const char* k : {"each_of", "subsets_of", "k_subsets_of", "sets"}) forms += f.has(k) ? 1 : 0;
@@ -38,7 +38,7 @@ std::vector<std::vector<std::string>> expandFailureSets(const io::Node& f, const
       const std::string s = list[i].asString();
       if (!known.count(s)) {
         std::string names;
-        for (const auto& k : known) names += (names.empty() ? "" : ", ") + k;
+        for (const auto& k : known) names += (names.empty() ? "" : ", ") + k.first;
         list[i].fail("unknown sensor '" + s + "'; known: " + names);
       }
       if (std::find(out.begin(), out.end(), s) != out.end()) list[i].fail("sensor '" + s + "' listed twice");
@@ -136,17 +136,24 @@ SweepSpec loadSweep(const std::string& path) {
   const io::Node factors = root.at("factors");
   factors.allowKeys({"failed_sensors", "include_nominal", "faults", "onset_s", "seeds", "worlds"});
 
-  std::set<std::string> known;
-  for (const auto& r : base.robot.sensors.rangefinders) known.insert(r.name);
-  known.insert(base.robot.sensors.scanner.name);
-  for (const auto& r : base.robot.sensors.radars) known.insert(r.name);
-  for (const auto& b : base.robot.sensors.bumpers) known.insert(b.name);
-  for (const auto* n : {&base.robot.sensors.gps.name, &base.robot.sensors.compass.name, &base.robot.sensors.imu.name,
-                        &base.robot.sensors.inclinometer.name, &base.robot.sensors.odometry.name})
-    known.insert(*n);
+  // Every sensor of the robot by name, with its kind (for per-kind fault templates such as
+  // {type: comm_error, radar: {type: off}}).
+  const SensorSuiteSpec& suite = base.robot.sensors;
+  std::map<std::string, std::string> kind_of;
+  for (const auto& r : suite.rangefinders) kind_of[r.name] = "rangefinder";
+  kind_of[suite.scanner.name] = "scanner";
+  for (const auto& r : suite.radars) kind_of[r.name] = "radar";
+  for (const auto& b : suite.bumpers) kind_of[b.name] = "bumper";
+  kind_of[suite.gps.name] = "gps";
+  kind_of[suite.compass.name] = "compass";
+  kind_of[suite.imu.name] = "imu";
+  kind_of[suite.inclinometer.name] = "inclinometer";
+  kind_of[suite.odometry.name] = "odometry";
+  static const std::vector<std::string> kKinds = {"rangefinder", "scanner", "radar",        "bumper", "gps",
+                                                  "compass",     "imu",     "inclinometer", "odometry"};
 
   std::vector<std::vector<std::string>> sets{{}};
-  if (const auto f = factors.find("failed_sensors")) sets = expandFailureSets(*f, known);
+  if (const auto f = factors.find("failed_sensors")) sets = expandFailureSets(*f, kind_of);
 
   std::vector<io::Node> templates;
   if (const auto ft = factors.find("faults")) {
@@ -200,17 +207,6 @@ SweepSpec loadSweep(const std::string& path) {
     }
   }
 
-  // The kind of each sensor, for per-kind fault templates ({type: comm_error, radar: {type: off}}).
-  std::map<std::string, std::string> kind_of;
-  for (const auto& r : base.robot.sensors.rangefinders) kind_of[r.name] = "rangefinder";
-  kind_of[base.robot.sensors.scanner.name] = "scanner";
-  for (const auto& r : base.robot.sensors.radars) kind_of[r.name] = "radar";
-  for (const auto& b : base.robot.sensors.bumpers) kind_of[b.name] = "bumper";
-  kind_of[base.robot.sensors.gps.name] = "gps";
-  kind_of[base.robot.sensors.compass.name] = "compass";
-  kind_of[base.robot.sensors.imu.name] = "imu";
-  static const std::vector<std::string> kKinds = {"rangefinder", "scanner", "radar", "bumper", "gps", "compass", "imu"};
-
   // Expand in a fixed order: world, failure set, fault template, onset, seed. Every distinct
   // (set, template, onset) schedule is parsed once here, so bad input stops before any episode.
   std::map<std::tuple<std::size_t, std::size_t, std::size_t>, std::vector<faults::FaultSpec>> schedules;
@@ -220,9 +216,9 @@ SweepSpec loadSweep(const std::string& path) {
         YAML::Node list(YAML::NodeType::Sequence);
         for (const auto& sensor : sets[si]) {
           const io::Node& t = templates[ti];
-          const std::string kind = kind_of.count(sensor) ? kind_of[sensor] : "";
+          const std::string& kind = kind_of.at(sensor);  // expandFailureSets accepts known names only
           YAML::Node f(YAML::NodeType::Map);
-          const YAML::Node chosen = (!kind.empty() && t.has(kind)) ? t.at(kind).raw() : t.raw();
+          const YAML::Node chosen = t.has(kind) ? t.at(kind).raw() : t.raw();
           for (auto it = chosen.begin(); it != chosen.end(); ++it) {
             const std::string key = it->first.as<std::string>();
             if (std::find(kKinds.begin(), kKinds.end(), key) == kKinds.end()) f[key] = YAML::Clone(it->second);

@@ -25,6 +25,15 @@ SimulatedClock::~SimulatedClock() { mrpt::Clock::setActiveClock(static_cast<mrpt
 void SimulatedClock::set(double t_s) { mrpt::Clock::setSimulatedTime(mrpt::Clock::fromDouble(kEpoch_s + t_s)); }
 double SimulatedClock::epoch_s() { return kEpoch_s; }
 
+void appendObstaclePoints(const ScannerSpec& scanner, const ScanReading& scan, mrpt::maps::CSimplePointsMap& points) {
+  for (std::size_t i = 0; i < scan.range_m.size(); ++i) {
+    if (!scan.valid[i]) continue;
+    const Vec3 p = scanner.beamPoint_B(static_cast<int>(i), scan.range_m[i]);
+    if (p.z() < kObstacleMinHeight_m) continue;
+    points.insertPoint(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 IbisNavigator::IbisNavigator(mrpt::nav::CRobot2NavInterface& robot, const control::ControllerParams& params,
                              const SensorSuiteSpec& robot_build, double track_m)
@@ -170,14 +179,7 @@ void IbisNavigator::writeNavlogRecord(const control::ControllerInput& in, const 
   const Vec2 g_B = in.X_WB_estimate.inverseTransformPoint(goal_W_);
   rec.WS_targets_relative.emplace_back(g_B.x(), g_B.y(), 0.0);
   rec.robotShape_radius = 0.77;
-  // Obstacles: the valid scanner returns above the ground, in the robot frame.
-  const auto& sc = build_.scanner;
-  for (std::size_t i = 0; i < in.sensors->scan.range_m.size(); ++i) {
-    if (!in.sensors->scan.valid[i]) continue;
-    const Vec3 p = sc.beamPoint_B(static_cast<int>(i), in.sensors->scan.range_m[i]);
-    if (p.z() < 0.1) continue;
-    rec.WS_Obstacles.insertPoint(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
-  }
+  appendObstaclePoints(build_.scanner, in.sensors->scan, rec.WS_Obstacles);
   auto c = std::make_shared<CVehicleVelCmd_DiffDriven>();
   *c = dynamic_cast<const CVehicleVelCmd_DiffDriven&>(cmd);  // operator= is safe, the copy ctor is not
   rec.cmd_vel = c;

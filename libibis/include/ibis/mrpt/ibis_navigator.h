@@ -29,7 +29,19 @@
 #include "ibis/control/ibis_controller.h"
 #include "ibis/control/params.h"
 
+namespace mrpt::maps {
+class CSimplePointsMap;
+}
+
 namespace ibis::mrptnav {
+
+/// Scanner returns below this height above the ground are the tilted fan meeting the ground, not
+/// obstacles (the obstacle points given to navigators and written to navlogs).
+constexpr double kObstacleMinHeight_m = 0.10;
+
+/// Appends the scanner's valid returns at least kObstacleMinHeight_m above the ground to `points`,
+/// as robot-frame 3D points (the fan lies in the scanner's tilted plane).
+void appendObstaclePoints(const ScannerSpec& scanner, const ScanReading& scan, mrpt::maps::CSimplePointsMap& points);
 
 /// The typed extension of CRobot2NavInterface for robots with the IBIS sensor suite.
 class IbisSensorSource {
