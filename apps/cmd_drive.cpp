@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "commands.h"
-#include "ibis/control/teleop_script.h"
+#include "ibis/teleop/teleop_script.h"
 #include "ibis/experiment/drive.h"
 #include "ibis/sensors/robot_file.h"
 #include "ibis/world/world.h"
@@ -27,13 +27,13 @@ void addDriveCommand(CLI::App& app, Commands& commands) {
     commands.selected = [a] {
       const world::World w = world::loadWorld(a->world);
       const sensors::RobotDescription r = sensors::loadRobot(a->robot);
-      const control::TeleopScript script = control::TeleopScript::loadFile(a->teleop);
+      const teleop::TeleopScript script = teleop::TeleopScript::loadFile(a->teleop);
       const double duration = a->duration_s > 0 ? a->duration_s : script.lastTime_s() + 1.0;
       const auto summary = experiment::runDrive(
           w, r,
           [&script](double t) {
-            const control::WheelSpeeds u = script.commandAt(t);
-            return robot::WheelCommand{u.left_mps, u.right_mps};
+            const WheelSpeeds u = script.commandAt(t);
+            return WheelSpeeds{u.left_mps, u.right_mps};
           },
           duration, a->dt_s, a->seed);
       std::cout << experiment::formatDriveSummary(summary);

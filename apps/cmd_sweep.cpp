@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
-#include "ibis/experiment/sweep.h"
+#include "ibis/sweep/sweep.h"
 
 namespace ibis::apps {
 
@@ -23,13 +23,13 @@ void addSweepCommand(CLI::App& app, Commands& commands) {
   cmd->add_flag("--no-progress", a->no_progress, "No progress bar");
   cmd->callback([a, &commands] {
     commands.selected = [a] {
-      const experiment::SweepSpec spec = experiment::loadSweep(a->sweep);
-      experiment::SweepOptions o;
+      const sweep::SweepSpec spec = sweep::loadSweep(a->sweep);
+      sweep::SweepOptions o;
       o.out_dir = a->out.empty() ? "results/" + spec.name : a->out;
       o.jobs = a->jobs > 0 ? a->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
       o.resume = a->resume;
       o.progress = !a->no_progress;
-      const auto r = experiment::runSweep(spec, o);
+      const auto r = sweep::runSweep(spec, o);
       std::cout << "sweep '" << spec.name << "': " << r.episodes_total << " episodes (" << r.episodes_run << " run now, "
                 << r.episodes_skipped << " resumed) on " << o.jobs << " worker(s) in " << r.wall_s << " s; results in "
                 << o.out_dir << "/results.csv\n";

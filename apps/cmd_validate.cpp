@@ -3,7 +3,7 @@
 
 #include "commands.h"
 #include "ibis/core/error.h"
-#include "ibis/experiment/validate.h"
+#include "ibis/inputs/validate.h"
 
 namespace ibis::apps {
 
@@ -16,7 +16,7 @@ void addValidateCommand(CLI::App& app, Commands& commands) {
       int rc = 0;
       for (const std::string& f : *files) {
         try {
-          const std::string what = experiment::validateFile(f);
+          const std::string what = inputs::validateFile(f);
           std::cout << f << ": ok: " << what << "\n";
         } catch (const ConfigError& e) {
           std::cerr << "error: " << e.what() << "\n";

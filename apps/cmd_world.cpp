@@ -2,8 +2,8 @@
 #include <iostream>
 
 #include "commands.h"
-#include "ibis/mrpt/octomap_export.h"
-#include "ibis/mrpt/scene.h"
+#include "ibis/interop/octomap_export.h"
+#include "ibis/interop/scene.h"
 #include "ibis/world/world.h"
 
 namespace ibis::apps {
@@ -31,11 +31,11 @@ void addWorldCommand(CLI::App& app, Commands& commands) {
       }
       const world::World w = world::loadWorld(a->world);
       if (!a->octomap.empty()) {
-        (void)mrpt_glue::exportOctomap(w, a->octomap, a->resolution_m, a->ground);
+        (void)interop::exportOctomap(w, a->octomap, a->resolution_m, a->ground);
         std::cout << "wrote " << a->octomap << "\n";
       }
       if (!a->scene.empty()) {
-        mrpt_glue::saveMrptScene(w, a->scene);
+        interop::saveMrptScene(w, a->scene);
         std::cout << "wrote " << a->scene << "\n";
       }
       return 0;

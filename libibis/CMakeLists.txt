@@ -1,63 +1,67 @@
-# libibis: one static library per module, so the linker enforces the data flow
-#   world -> robot -> sensors -> (faults) -> control -> robot
-# The controller library (ibis_control) links only ibis_core: it cannot see ground truth.
-# MRPT is confined to the targets that need it (ibis_sensors for WGS-84, ibis_mrpt for
-# observations/rawlogs/scenes/navigator); its headers never appear in ibis_core/world/control headers.
+# libibis: one static library per module, libibis/<module>/{include/ibis/<module>,src}.
+#
+# Each module sees only its own headers and those of the modules it links: the include
+# directories follow the link graph, so a controller source cannot even include a world or
+# robot header (test/isolation proves it with a compile that must fail). Data flows one way:
+#   world -> robot -> sensors -> faults -> (localisation) -> control -> wheel commands -> robot
+# MRPT, OMPL, OctoMap and Bullet headers stay inside the modules that speak their types.
+#
+#   module        role
+#   core          geometry, random streams, errors, sensor descriptions and readings, the sensor registry
+#   io            strict YAML (file:line: key.path errors)
+#   world         worlds, their loader, exact ray casting, body contact and clearance
+#   robot         the skid-steer platform
+#   sensors       the robot file and the simulated sensor suite
+#   faults        the fault vocabulary, the injector, detection scoring
+#   control       the IBIS algorithm (links only core and io: it cannot see ground truth)
+#   teleop        teleoperation: scripted commands and operator models
+#   localisation  GPS/INS EKF, GPS integrity monitor, localisation metrics
+#   planning      reference paths (the only OMPL user)
+#   metrics       the study's quality indices
+#   navigation    the IBIS controller and the baselines as MRPT navigators
+#   interop       MRPT observations, rawlogs, 3D scenes, OctoMap export
+#   sim           the simulated robot in its world
+#   experiment    experiment files, the closed-loop runner, drives, comparisons, provenance
+#   sweep         sensitivity sweeps
+#   calibration   least-squares fit of the unpublished gains (Ceres)
+#   inputs        every kind of user file, recognised and validated (ibis validate)
 
-function(ibis_module name dir)
-  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
-  add_library(${name} STATIC ${srcs})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_compile_options(${name} PRIVATE -Wall -Wextra)
-  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+function(ibis_module name)
+  cmake_parse_arguments(M "" "" "PUBLIC;PRIVATE" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/src/*.cpp)
+  add_library(ibis_${name} STATIC ${srcs})
+  add_library(ibis::${name} ALIAS ibis_${name})
+  target_include_directories(ibis_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${name}/include>
+                                                 $<INSTALL_INTERFACE:include>)
+  target_link_libraries(ibis_${name} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE})
+  target_compile_options(ibis_${name} PRIVATE -Wall -Wextra)
+  set_target_properties(ibis_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  set_property(GLOBAL APPEND PROPERTY IBIS_MODULES ${name})
 endfunction()
 
-ibis_module(ibis_core core)
-target_link_libraries(ibis_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+ibis_module(core PUBLIC Eigen3::Eigen)
 target_compile_definitions(ibis_core PRIVATE IBIS_VERSION="${PROJECT_VERSION}" IBIS_GIT_REVISION="${IBIS_GIT_REVISION}")
-
-ibis_module(ibis_io io)
-target_link_libraries(ibis_io PUBLIC ibis_core yaml-cpp)
-
-ibis_module(ibis_world world)
-target_link_libraries(ibis_world PUBLIC ibis_core PRIVATE ibis_io)
-
-ibis_module(ibis_robot robot)
-target_link_libraries(ibis_robot PUBLIC ibis_world PRIVATE ibis_io)
-
-ibis_module(ibis_sensors sensors)
-target_link_libraries(ibis_sensors PUBLIC ibis_world ibis_robot PRIVATE ibis_io mrpt::topography)
-
-ibis_module(ibis_control control)
-target_link_libraries(ibis_control PUBLIC ibis_core PRIVATE ibis_io)
-
-# Fault vocabulary, injector (between the ideal sensors and the controller), detection scoring.
-ibis_module(ibis_faults faults)
-target_link_libraries(ibis_faults PUBLIC ibis_core ibis_sensors PRIVATE ibis_io)
-
-# GPS/INS EKF (mrpt::bayes), GPS integrity monitor, operator models, localisation metrics.
-ibis_module(ibis_localisation localisation)
-target_link_libraries(ibis_localisation PUBLIC ibis_core ibis_sensors ibis_control
-                      PRIVATE ibis_io mrpt::bayes mrpt::topography)
-
-# OMPL reference planners, the exact optimum (visibility graph) and plan reports. OMPL headers stay
-# inside libibis/src/planning.
-ibis_module(ibis_planning planning)
+ibis_module(io PUBLIC ibis_core yaml-cpp)
+ibis_module(world PUBLIC ibis_core PRIVATE ibis_io)
+ibis_module(robot PUBLIC ibis_world PRIVATE ibis_io)
+ibis_module(sensors PUBLIC ibis_world ibis_robot PRIVATE ibis_io mrpt::topography)
+ibis_module(control PUBLIC ibis_core PRIVATE ibis_io)
+ibis_module(teleop PUBLIC ibis_core PRIVATE ibis_io)
+ibis_module(faults PUBLIC ibis_core PRIVATE ibis_sensors ibis_io)
+ibis_module(localisation PUBLIC ibis_core ibis_robot PRIVATE ibis_sensors ibis_io mrpt::bayes mrpt::topography)
+ibis_module(planning PUBLIC ibis_world PRIVATE ${OMPL_LIBRARIES} ibis_io)
 target_include_directories(ibis_planning PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(ibis_planning PUBLIC ibis_world PRIVATE ${OMPL_LIBRARIES} ibis_io)
-
-ibis_module(ibis_metrics metrics)
-target_link_libraries(ibis_metrics PUBLIC ibis_core)
-
-# Everything that speaks MRPT/OctoMap/Bullet types: observations, rawlogs, 3D scenes,
-# OctoMap export, the MRPT navigator adapter.
-ibis_module(ibis_mrpt mrpt)
-target_include_directories(ibis_mrpt PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS})
-target_link_libraries(ibis_mrpt PUBLIC ibis_sensors ibis_control
-                      PRIVATE mrpt::obs mrpt::opengl mrpt::topography mrpt::nav mrpt::kinematics mrpt::io mrpt::maps
-                              ${OCTOMAP_LIBRARIES} ${BULLET_LIBRARIES})
-
-ibis_module(ibis_experiment experiment)
+ibis_module(metrics PUBLIC ibis_core)
+ibis_module(navigation PUBLIC ibis_control ibis_robot mrpt::nav
+                       PRIVATE ibis_sensors mrpt::kinematics mrpt::maps)
+ibis_module(interop PUBLIC ibis_sensors
+                    PRIVATE mrpt::obs mrpt::opengl mrpt::topography mrpt::io mrpt::maps ${OCTOMAP_LIBRARIES})
+target_include_directories(ibis_interop PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+ibis_module(sim PUBLIC ibis_world ibis_robot ibis_sensors)
+ibis_module(experiment PUBLIC ibis_sim ibis_control ibis_teleop ibis_metrics ibis_faults ibis_localisation
+                              ibis_planning ibis_navigation ibis_interop
+                       PRIVATE ibis_io mrpt::nav mrpt::io mrpt::maps mrpt::kinematics)
 target_compile_definitions(ibis_experiment PRIVATE IBIS_VERSION="${PROJECT_VERSION}" IBIS_GIT_REVISION="${IBIS_GIT_REVISION}")
-target_link_libraries(ibis_experiment PUBLIC ibis_sensors ibis_control ibis_metrics ibis_mrpt ibis_faults ibis_localisation ibis_planning
-                      PRIVATE ibis_io yaml-cpp mrpt::nav mrpt::io mrpt::maps mrpt::kinematics Ceres::ceres)
+ibis_module(sweep PUBLIC ibis_experiment PRIVATE ibis_io)
+ibis_module(calibration PUBLIC ibis_experiment PRIVATE ibis_io Ceres::ceres)
+ibis_module(inputs PUBLIC ibis_core PRIVATE ibis_sweep ibis_experiment ibis_teleop ibis_io)

@@ -12,7 +12,7 @@
 # Every promise above still holds (test_world_io.cpp: offsets 0.5-1.5 m, near edges within the
 # robot's half width 0.425 m of the line, the 2-2.5 m gap).
 #
-# Schema (see libibis/src/world/world_io.cpp for the full description; unknown keys are errors):
+# Schema (see libibis/world/src/world_io.cpp for the full description; unknown keys are errors):
 #   name, bounds {x_min_m, x_max_m, y_min_m, y_max_m}, ground_z_m (optional, default 0),
 #   origin {latitude_deg, longitude_deg, height_m} (WGS-84 of (0, 0, ground)),
 #   start {x_m, y_m, yaw_deg}, goal {x_m, y_m},

@@ -1,5 +1,5 @@
 # IBIS semiautonomy controller: the default gains (= the in-class defaults of
-# libibis/include/ibis/control/params.h; test_control checks that they agree).
+# libibis/control/include/ibis/control/params.h; test_control checks that they agree).
 # The study (paper.md §3-4) fixes only the weights and alpha(n); everything else is a
 # reimplementation choice (paper.md §10), documented in the control headers.
 control_rate_hz: 20

@@ -26,7 +26,7 @@
 
 #include "ibis/experiment/experiment_spec.h"
 #include "ibis/experiment/runner.h"
-#include "ibis/mrpt/baselines.h"
+#include "ibis/navigation/baselines.h"
 #include "ibis/sensors/robot_file.h"
 #include "ibis/world/contact.h"
 #include "ibis/world/raycast.h"
@@ -143,7 +143,7 @@ MrptRunResult runMrptReactive(const world::World& world, const sensors::RobotDes
   PaperWorldRobot iface(sim, world, robot.sensors.scanner);
   // The same factory the experiment runner uses for its mrpt_reactive baseline: the IBIS speed
   // cap (1.4 m/s), 60 deg/s, the 1.3 x 0.85 m body.
-  const auto nav_owner = mrptnav::makeMrptReactiveNavigator(
+  const auto nav_owner = navigation::makeMrptReactiveNavigator(
       iface, robot.platform, 1.4, 60.0, kSrc + "/experiments/baselines/reactive2d-ibis.ini", cache_dir);
   mrpt::nav::CAbstractNavigator& nav = *nav_owner;
   mrpt::nav::CAbstractNavigator::TNavigationParams np;

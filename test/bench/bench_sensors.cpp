@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "ibis/core/rng.h"
-#include "ibis/mrpt/bullet_world.h"
-#include "ibis/mrpt/scene.h"
+#include "support/bullet_world.h"
+#include "ibis/interop/scene.h"
 #include "ibis/sensors/robot_file.h"
 #include "ibis/sensors/sensor_suite.h"
 #include "ibis/world/raycast.h"
@@ -110,11 +110,11 @@ void BM_IbisRayCast_108_Field1000(benchmark::State& state) {
   rays108(state, field1000(), [&](const Ray3& r, double m) { return rc.cast(r, m).range_m; });
 }
 void BM_BulletRayTest_108(benchmark::State& state) {
-  const mrpt_glue::BulletWorld bw(paper().world);
+  const testing::BulletWorld bw(paper().world);
   rays108(state, paper(), [&](const Ray3& r, double m) { return bw.cast(r, m); });
 }
 void BM_MrptTraceRay_108(benchmark::State& state) {
-  const mrpt_glue::MrptSceneRayCaster mr(paper().world);
+  const interop::MrptSceneRayCaster mr(paper().world);
   rays108(state, paper(), [&](const Ray3& r, double m) { return mr.cast(r, m); });
 }
 

@@ -18,7 +18,9 @@ for f in summary.json timeseries.csv provenance.json; do
 done
 "$IBIS" run "$SRC/experiments/paper/sim1.yaml" --out "$tmp/c" --seed 2 > /dev/null || exit 1
 cmp -s "$tmp/a/sim1/timeseries.csv" "$tmp/c/sim1/timeseries.csv" && { echo "FAIL: another seed gave identical noise"; exit 1; }
-PY=${IBIS_PYTHON:-python3}
+# The project venv (scripts/setup.sh) unless IBIS_PYTHON names another interpreter.
+PY=${IBIS_PYTHON:-}
+if [ -z "$PY" ]; then if [ -x "$SRC/.venv/bin/python" ]; then PY="$SRC/.venv/bin/python"; else PY=python3; fi; fi
 if "$PY" -c "import matplotlib, pandas, yaml" 2>/dev/null; then
   "$PY" "$SRC/scripts/plot_run.py" "$tmp/a/sim1" --out "$tmp/fig4.png" || { echo "FAIL: plot_run.py"; exit 1; }
   [ -s "$tmp/fig4.png" ] || { echo "FAIL: no PNG"; exit 1; }

@@ -1,4 +1,4 @@
-// Golden closed-loop runs of the shipped experiments (experiments/worlds/*.yaml and the study's
+// Golden closed-loop runs of the shipped experiments (experiments/world_runs/*.yaml and the study's
 // Simulation 1): the full loop simulator -> sensors -> IBIS controller (through the MRPT navigator
 // adapter) -> platform, with the default controller. These are regression guards on qualitative
 // results, not on tuned numbers:
@@ -71,7 +71,7 @@ std::vector<std::pair<double, double>> speedSeries(const std::string& csv_path) 
 class ShippedWorld : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedWorld, ReachesTheGoalWithoutContactDeterministically) {
-  const ExperimentSpec spec = loadExperiment(sourcePath("experiments/worlds/" + GetParam() + ".yaml"));
+  const ExperimentSpec spec = loadExperiment(sourcePath("experiments/world_runs/" + GetParam() + ".yaml"));
   ASSERT_FALSE(spec.runs.empty());
   const RunResult a = runFirst(spec);
   EXPECT_TRUE(a.indices.reached) << GetParam() << ": final goal distance " << a.final_goal_distance_m << " m";
@@ -90,7 +90,7 @@ INSTANTIATE_TEST_SUITE_P(Experiments, ShippedWorld,
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 TEST(ClosedLoop, UTrapEscapesThroughAFollowObstacleBehaviour) {
-  const ExperimentSpec spec = loadExperiment(sourcePath("experiments/worlds/u_trap.yaml"));
+  const ExperimentSpec spec = loadExperiment(sourcePath("experiments/world_runs/u_trap.yaml"));
   const RunResult r = runFirst(spec);
   EXPECT_TRUE(r.indices.reached);
   EXPECT_EQ(r.collisions, 0);

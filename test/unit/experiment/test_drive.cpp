@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "ibis/control/teleop_script.h"
+#include "ibis/teleop/teleop_script.h"
 #include "ibis/experiment/drive.h"
 #include "ibis/sensors/robot_file.h"
 #include "ibis/world/world.h"
@@ -25,15 +25,15 @@ constexpr double kDt = 0.01;
 struct Drive {
   world::World world = world::loadWorld(kSrc + "/maps/paper.yaml");
   sensors::RobotDescription robot = sensors::loadRobot(kSrc + "/experiments/robots/ibis.yaml");
-  control::TeleopScript script = control::TeleopScript::loadFile(kTeleop);
+  teleop::TeleopScript script = teleop::TeleopScript::loadFile(kTeleop);
   double duration_s = script.lastTime_s() + 1.0;  // as `ibis drive` does by default
 
   [[nodiscard]] experiment::DriveSummary run(std::uint64_t seed) const {
     return experiment::runDrive(
         world, robot,
         [this](double t) {
-          const control::WheelSpeeds u = script.commandAt(t);
-          return robot::WheelCommand{u.left_mps, u.right_mps};
+          const WheelSpeeds u = script.commandAt(t);
+          return WheelSpeeds{u.left_mps, u.right_mps};
         },
         duration_s, kDt, seed);
   }

@@ -5,10 +5,11 @@
 #include <cmath>
 
 #include "ibis/experiment/runner.h"
-#include "ibis/experiment/sweep.h"
+#include "ibis/sweep/sweep.h"
 
 namespace ibis::experiment {
 namespace {
+using namespace ibis::sweep;
 
 TEST(EmergencyStopRun, CountsTheStandstillUntilTmax) {
   // An episode of the multi-failure study in which FL and FC fail at 3 s and the robot ends

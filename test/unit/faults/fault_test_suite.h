@@ -52,7 +52,7 @@ inline double fcRange(double t) { return 4.5 - 0.4 * std::sin(0.1 * t); }
 inline Vec3 gpsEnu(double t) { return Vec3(10.0 + 0.5 * t, 20.0, 1.0); }
 
 /// An ideal frame at t in which every sensor has a fresh sample (all at the same instant).
-inline SensorFrame idealFrame(const SensorSuiteSpec& s, const world::GeodeticOrigin& o, double t) {
+inline SensorFrame idealFrame(const SensorSuiteSpec& s, const GeodeticOrigin& o, double t) {
   SensorFrame f;
   f.t_s = t;
   f.scan.t_s = t;

@@ -95,7 +95,7 @@ TEST(DetectionScoringTest, LatenciesMissesAndFalseAlarmsFromHandFedFlags) {
 /// Injector -> FailureDetector (default detection parameters) -> scorer, 20 Hz, every sensor fresh.
 DetectionScore endToEnd(const std::string& yaml, double t_end_s) {
   const SensorSuiteSpec suite = test::faultSuite();
-  const world::GeodeticOrigin origin;
+  const GeodeticOrigin origin;
   FaultInjector inj(parse(yaml), suite, origin, Rng(3));
   control::FailureDetector det(control::DetectionParams{}, suite);
   DetectionScorer sc(parse(yaml), suite, DetectorThresholds{});

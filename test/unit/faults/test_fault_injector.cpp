@@ -30,7 +30,7 @@ namespace {
 using test::kFC;
 using test::kFR;
 
-const world::GeodeticOrigin kOrigin{};
+const GeodeticOrigin kOrigin{};
 
 std::vector<FaultSpec> parse(const std::string& yaml, const SensorSuiteSpec& s) {
   return parseFaults(io::Node::loadString(yaml, "faults.yaml"), s);

@@ -225,7 +225,7 @@ TEST(GpsInsEkf, ModelsTheAntennaLeverArm) {
 // One GPS fix on a vague prior: the posterior variance is about the measurement variance, so it
 // shows which sigma the filter used (prior 100^2, R = s^2: posterior = 1/(1/100^2 + 1/s^2) ~ s^2).
 double posteriorVarianceAfterOneFix(const LocalisationParams& p, const SensorSuiteSpec& spec) {
-  const world::GeodeticOrigin origin;
+  const GeodeticOrigin origin;
   LocalisationParams q = p;
   q.initial_position_std_m = 100.0;
   q.use_lever_arm = false;
@@ -252,7 +252,7 @@ TEST(GpsInsEkf, GpsSigmaDefaultsToTheRobotFile) {
 }
 
 TEST(GpsInsEkf, IgnoresInvalidAndStaleReadingsAndGatesOutliers) {
-  const world::GeodeticOrigin origin;
+  const GeodeticOrigin origin;
   LocalisationParams p;
   p.gps_gate_chi2 = 13.8;  // 99.9 % for 2 dof
   GpsInsLocaliser loc(p, SensorSuiteSpec{}, origin, Pose2{});
@@ -285,7 +285,7 @@ TEST(GpsInsEkf, IgnoresInvalidAndStaleReadingsAndGatesOutliers) {
 TEST(GpsInsEkf, IdealModeReturnsGroundTruth) {
   LocalisationParams p;
   p.mode = LocalisationMode::Ideal;
-  GpsInsLocaliser loc(p, SensorSuiteSpec{}, world::GeodeticOrigin{}, Pose2{});
+  GpsInsLocaliser loc(p, SensorSuiteSpec{}, GeodeticOrigin{}, Pose2{});
   robot::PlatformState truth;
   truth.X_WB = {3.0, 4.0, 0.5};
   truth.v_mps = 1.25;
@@ -298,7 +298,7 @@ TEST(GpsInsEkf, IdealModeReturnsGroundTruth) {
 }
 
 TEST(Wgs84, EnuToGgaToEnuRoundTripWithinMillimetres) {
-  const world::GeodeticOrigin origin;  // Warsaw
+  const GeodeticOrigin origin;  // Warsaw
   for (const Vec3& p : {Vec3(0, 0, 0), Vec3(10, 20, 0.5), Vec3(-350, 120, 1.1), Vec3(2000, -1500, 3.0)}) {
     double lat = 0, lon = 0, h = 0;
     sensors::enuToGeodetic(origin, p, lat, lon, h);

@@ -12,7 +12,7 @@
 namespace ibis::localisation {
 namespace {
 
-const world::GeodeticOrigin kOrigin{};
+const GeodeticOrigin kOrigin{};
 constexpr double kControlDt = 0.1;
 
 GpsReading gga(const Vec2& p_W, double t_s, bool fresh = true, int fix_quality = 1) {

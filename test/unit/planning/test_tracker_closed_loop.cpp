@@ -46,7 +46,7 @@ LoopResult drive(const std::vector<Vec2>& path, const Pose2& X0, double settle_s
   const double dt = 0.01;
   for (double t = 0.0; t < t_max_s; t += dt) {
     const Pose2 X = robot.state().X_WB;
-    const control::WheelSpeeds u = tracker.step(X, path, dt);
+    const WheelSpeeds u = tracker.step(X, path, dt);
     if (tracker.finished()) {
       r.finished = true;
       r.time_s = t;

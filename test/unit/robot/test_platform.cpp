@@ -19,7 +19,7 @@ PlatformParams idealParams() {
   return p;
 }
 
-void run(SkidSteerPlatform& pf, const WheelCommand& cmd, double dt_s, int steps) {
+void run(SkidSteerPlatform& pf, const WheelSpeeds& cmd, double dt_s, int steps) {
   for (int i = 0; i < steps; ++i) pf.step(cmd, dt_s);
 }
 

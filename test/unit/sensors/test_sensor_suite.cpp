@@ -294,7 +294,7 @@ TEST(Bumper, APitUnderTheStripIsNotAContact) {
 }
 
 TEST(Gps, EnuGeodeticRoundTripAndWgs84Radii) {
-  const world::GeodeticOrigin o;  // Warsaw, 100 m
+  const GeodeticOrigin o;  // Warsaw, 100 m
   for (const Vec3& p : {Vec3(10.0, 20.0, 0.5), Vec3(-300.0, 150.0, 2.0), Vec3(1000.0, -2000.0, 30.0)}) {
     double lat = 0, lon = 0, h = 0;
     enuToGeodetic(o, p, lat, lon, h);

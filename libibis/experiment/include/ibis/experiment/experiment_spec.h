@@ -1,0 +1,94 @@
+#pragma once
+/// An experiment file (experiments/**/*.yaml): a world, a robot, the controller parameters, the
+/// scenario (start, goal, Tmax), the loop timing, the operator, and one or more runs (seeds).
+///
+///   name: sim1
+///   world: ../../maps/paper.yaml          # paths are relative to this file
+///   robot: ../robots/ibis.yaml
+///   controller: ../controllers/ibis_default.yaml   # a file, or an inline map of parameters
+///   start: {x_m: 0, y_m: 0, yaw_deg: 0}    # optional: default from the world
+///   goal: {x_m: 25.5, y_m: 0}              # optional: default from the world
+///   t_max_s: 100                           # the study's Tmax
+///   dt_s: 0.01                             # simulation step (physics; sensors and controller run at their own rates)
+///   faults: [{sensor: FR, type: comm_error, onset_s: 1.0}]   # optional, for every run (ibis/faults/fault_spec.h)
+///   localisation: {mode: ekf}             # ekf (default: GPS/INS EKF) | ideal (ground truth), see localisation/gps_ins_ekf.h
+///   baseline: {type: path_tracker, planner: optimum}   # optional: drive a baseline instead of IBIS
+///   operator: {start_mode: semiautonomy, model: script, teleop_file: drive.csv, abort_t_s: 60}   # all optional
+///   reference: {source: "Table 1", E_m2s: 8533, S_mps: 0.284, s_m: 28.2, T_s: 38.8, vmax_mps: 1.34, vmean_mps: 0.726}
+///   runs: [{name: sim1, seed: 1, reference: {...}}]    # a run may carry its own reference
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ibis/control/params.h"
+#include "ibis/faults/fault_spec.h"
+#include "ibis/localisation/gps_ins_ekf.h"
+#include "ibis/teleop/operator_model.h"
+#include "ibis/sensors/robot_file.h"
+#include "ibis/world/world.h"
+
+namespace ibis::experiment {
+
+/// Index values a run is compared against (e.g. the study's Table 1).
+struct ReferenceIndices {
+  std::string source;
+  std::map<std::string, double> values;  ///< keys as in summary.json: E_m2s, S_mps, s_m, T_s, vmax_mps, vmean_mps
+};
+
+struct RunSpec {
+  std::string name;
+  std::uint64_t seed{1};
+  std::optional<ReferenceIndices> reference;  ///< run-level, else the experiment's
+  std::vector<faults::FaultSpec> faults;      ///< the experiment's faults followed by the run's own
+};
+
+/// The operator: who drives in teleoperation (after a GPS handover, or from the start), and
+/// whether they abort the run at a scripted time.
+struct OperatorSpec {
+  std::string start_mode{"semiautonomy"};  ///< semiautonomy | teleoperation
+  teleop::OperatorModelSpec model;   ///< stop (default) | script (teleop_file) | drive_on
+  std::optional<double> abort_t_s;         ///< the operator aborts the run at this time
+};
+
+/// Which controller drives the robot: the IBIS algorithm (default) or a baseline.
+struct BaselineSpec {
+  std::string type{"ibis"};        ///< ibis | path_tracker | mrpt_reactive
+  std::string planner{"optimum"};  ///< path_tracker: optimum (exact shortest path) | rrtstar | informed_rrtstar | prmstar | bitstar
+  double margin_m{0.1};            ///< path_tracker: clearance margin on top of the footprint's half-diagonal
+  double plan_time_s{0.5};         ///< path_tracker with an OMPL planner: time budget
+  std::uint64_t plan_iterations{0};  ///< ... or an iteration budget (reproducible); 0 = use the time
+  std::string mrpt_config_file;    ///< mrpt_reactive: the .ini (default experiments/baselines/reactive2d-ibis.ini)
+  double mrpt_yaw_rate_max_degps{60.0};
+  [[nodiscard]] std::string label() const {
+    return type == "path_tracker" ? "path_tracker(" + planner + ")" : type;
+  }
+};
+
+struct ExperimentSpec {
+  std::string name;
+  std::string source_file;
+  std::string world_file, robot_file, controller_file;
+  world::World world;
+  sensors::RobotDescription robot;
+  control::ControllerParams controller;
+  Pose2 start;
+  Vec2 goal_m{0.0, 0.0};
+  double t_max_s{100.0};
+  double dt_s{0.01};
+  /// Start of the vmax window (the study's t0). Unset: the earliest fault onset of the run, 0 without one.
+  std::optional<double> failure_t_s;
+  std::vector<faults::FaultSpec> faults;  ///< `faults:` of the experiment (every run gets them)
+  OperatorSpec op;
+  localisation::LocalisationParams localisation;
+  BaselineSpec baseline;
+  std::optional<ReferenceIndices> reference;
+  std::vector<RunSpec> runs;
+};
+
+/// Loads and validates an experiment file and everything it names (world, robot, controller,
+/// teleop script). ConfigError with file:line: key on any problem.
+[[nodiscard]] ExperimentSpec loadExperiment(const std::string& path);
+
+}  // namespace ibis::experiment

@@ -1,0 +1,41 @@
+#pragma once
+/// Streaming writer of observations-only rawlogs (MRPT "format #2": a gz-compressed sequence of
+/// serialized CObservation objects, led by a CObservationComment). Readable with
+/// mrpt::obs::CRawlog::loadFromRawLogFile or the streaming getActionObservationPairOrObservation.
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "ibis/core/geometry.h"
+#include "ibis/core/readings.h"
+#include "ibis/core/sensor_specs.h"
+#include "ibis/interop/observations.h"
+
+namespace ibis::interop {
+
+class RawlogWriter {
+ public:
+  /// Opens (truncates) `path` and writes the comment. Throws std::runtime_error when the file
+  /// cannot be opened.
+  RawlogWriter(const std::string& path, const std::string& comment);
+  ~RawlogWriter();
+  RawlogWriter(const RawlogWriter&) = delete;
+  RawlogWriter& operator=(const RawlogWriter&) = delete;
+
+  void write(const ObservationPtr& obs);
+  /// Writes the readings of `frame` that are fresh (scan, one CObservationRange for the fresh
+  /// rangefinders (sensorID = index in spec.rangefinders), radars, bumpers, GPS, compass, inclinometer, IMU, odometry) and the
+  /// ground-truth pose (label "GT_POSE") at t_s.
+  void writeFrame(const SensorFrame& frame, const SensorSuiteSpec& spec, const Pose2& X_WB_truth, double t_s);
+  /// Observations written so far (the leading comment not counted).
+  [[nodiscard]] std::size_t count() const { return count_; }
+  /// Flushes and closes the file (also done by the destructor).
+  void close();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::size_t count_{0};
+};
+
+}  // namespace ibis::interop

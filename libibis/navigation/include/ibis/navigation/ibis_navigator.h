@@ -1,0 +1,118 @@
+#pragma once
+/// The IBIS controller as an MRPT reactive navigator: an mrpt::nav::CWaypointsNavigator that drives
+/// any mrpt::nav::CRobot2NavInterface. MRPT supplies the navigation state machine (IDLE /
+/// NAVIGATING / NAV_ERROR), the target-reached test, the events and the navlog format; ibis
+/// supplies the step (control::IbisController on the raw sensors).
+///
+/// Raw sensors: a robot interface that also implements IbisSensorSource (the ibis simulator, a
+/// rawlog replay) hands the navigator the 101-beam scan and the rangefinders directly. Any other
+/// CRobot2NavInterface (e.g. MRPT's CRobot2NavInterfaceForSimulator_DiffDriven) is served through
+/// senseObstacles(): the obstacle points are binned into the scanner's beams, and the rangefinders
+/// count as unavailable (failed), which lowers c4 as the study prescribes.
+///
+/// Commands: wheel speeds (u_L, u_R) are sent as CVehicleVelCmd_DiffDriven with
+///   lin_vel = (u_R + u_L)/2,  ang_vel = (u_R - u_L)/track_m
+/// so an interface that inverts with the same track recovers them exactly.
+///
+/// MRPT 2.5.8 workarounds (mrpt-notes.md §1.3): the emergency stop is latched after the base step
+/// (the base restores NAVIGATING); the pose is refreshed on every step (the first step after
+/// navigate() would assert); callers run mrpt::Clock in Simulated mode (see SimulatedClock).
+/// This header includes MRPT navigation headers: include it only where needed.
+#include <mrpt/io/CFileGZOutputStream.h>
+#include <mrpt/nav/reactive/CWaypointsNavigator.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "ibis/control/controller.h"
+#include "ibis/control/ibis_controller.h"
+#include "ibis/control/params.h"
+
+namespace mrpt::maps {
+class CSimplePointsMap;
+}
+
+namespace ibis::navigation {
+
+/// Scanner returns below this height above the ground are the tilted fan meeting the ground, not
+/// obstacles (the obstacle points given to navigators and written to navlogs).
+constexpr double kObstacleMinHeight_m = 0.10;
+
+/// Appends the scanner's valid returns at least kObstacleMinHeight_m above the ground to `points`,
+/// as robot-frame 3D points (the fan lies in the scanner's tilted plane).
+void appendObstaclePoints(const ScannerSpec& scanner, const ScanReading& scan, mrpt::maps::CSimplePointsMap& points);
+
+/// The typed extension of CRobot2NavInterface for robots with the IBIS sensor suite.
+class IbisSensorSource {
+ public:
+  virtual ~IbisSensorSource() = default;
+  /// The latest readings (already through any fault injection: the navigator cannot tell).
+  virtual const SensorFrame& ibisSensors() = 0;
+  /// Sensors the robot's failure detection currently flags as failed.
+  virtual control::SensorHealth ibisSensorHealth() = 0;
+  /// The operator's wheel command (teleoperation).
+  virtual WheelSpeeds operatorCommand() { return {}; }
+};
+
+/// Makes mrpt::Clock follow simulated time for the lifetime of this object (MRPT timers and
+/// timestamps then use simulation time, which also makes runs deterministic).
+class SimulatedClock {
+ public:
+  explicit SimulatedClock(double t0_s = 0.0);
+  ~SimulatedClock();
+  void set(double t_s);
+  SimulatedClock(const SimulatedClock&) = delete;
+  SimulatedClock& operator=(const SimulatedClock&) = delete;
+  static double epoch_s();  ///< mrpt time (seconds since 1970) of simulation time 0
+
+ private:
+  int previous_clock_;
+};
+
+class IbisNavigator : public mrpt::nav::CWaypointsNavigator {
+ public:
+  IbisNavigator(mrpt::nav::CRobot2NavInterface& robot, const control::ControllerParams& params,
+                const SensorSuiteSpec& robot_build, double track_m);
+  ~IbisNavigator() override;
+
+  void initialize() override;
+  /// Starts navigating to goal_W (a single waypoint, allowed distance = the controller's goal tolerance).
+  void navigateTo(const Vec2& goal_W, double allowed_distance_m);
+  void navigationStep() override;
+  /// Hands over to the operator (teleoperation) from now on.
+  void requestTeleoperation(const std::string& reason);
+  /// Returns control to the semiautonomy (e.g. the GPS recovered and the setting allows it).
+  void requestSemiautonomy();
+  /// Writes one mrpt::nav::CLogFileRecord per step (navlog-viewer format) to `path`.
+  void enableNavlog(const std::string& path);
+
+  [[nodiscard]] const control::ControllerOutput& lastOutput() const { return last_output_; }
+  [[nodiscard]] bool hasOutput() const { return has_output_; }
+  [[nodiscard]] const control::IbisController& controller() const { return *controller_; }
+  [[nodiscard]] int steps() const { return steps_; }
+
+ protected:
+  void updateCurrentPoseAndSpeeds() override;
+  bool impl_waypoint_is_reachable(const mrpt::math::TPoint2D&) const override { return false; }
+  void performNavigationStep() override;
+  void onStartNewNavigation() override;
+
+ private:
+  const SensorFrame& sensorsFromObstacles();
+  void writeNavlogRecord(const control::ControllerInput& in, const mrpt::kinematics::CVehicleVelCmd& cmd);
+
+  SensorSuiteSpec build_;
+  double track_m_;
+  std::unique_ptr<control::IbisController> controller_;
+  control::ControllerOutput last_output_;
+  bool has_output_{false};
+  bool latch_error_{false};
+  std::optional<std::string> teleoperation_reason_;  ///< set while the operator is in charge
+  int steps_{0};
+  Vec2 goal_W_{0.0, 0.0};
+  SensorFrame fallback_frame_;  ///< built from senseObstacles() for plain CRobot2NavInterfaces
+  std::unique_ptr<mrpt::io::CFileGZOutputStream> navlog_;
+};
+
+}  // namespace ibis::navigation

@@ -1,0 +1,336 @@
+#include "ibis/sensors/sensor_suite.h"
+
+#include <mrpt/math/TPoint3D.h>
+#include <mrpt/math/TPose3D.h>
+#include <mrpt/poses/CPose3D.h>
+#include <mrpt/topography/conversions.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "ibis/core/error.h"
+
+namespace ibis::sensors {
+namespace {
+
+namespace topo = mrpt::topography;
+
+topo::TGeodeticCoords toMrpt(const GeodeticOrigin& o) {
+  return topo::TGeodeticCoords(o.latitude_deg, o.longitude_deg, o.height_m);
+}
+
+// The ENU frame of the origin expressed in ECEF (ellipsoid-normal "up", the exact inverse of
+// geodeticToENU_WGS84; ENUToGeocentric is not, see mrpt-notes.md §3).
+mrpt::poses::CPose3D enuFrameOf(const GeodeticOrigin& origin) {
+  mrpt::math::TPose3D frame;
+  topo::ENU_axes_from_WGS84(toMrpt(origin), frame);
+  return mrpt::poses::CPose3D(frame);
+}
+
+void enuToGeodeticWith(const mrpt::poses::CPose3D& enu_frame, const Vec3& p_enu_m, double& latitude_deg,
+                       double& longitude_deg, double& height_m) {
+  const mrpt::math::TPoint3D ecef = enu_frame.composePoint(mrpt::math::TPoint3D(p_enu_m.x(), p_enu_m.y(), p_enu_m.z()));
+  topo::TGeodeticCoords g;
+  topo::geocentricToGeodetic(ecef, g, topo::TEllipsoid::Ellipsoid_WGS84());
+  latitude_deg = g.lat.getDecimalValue();
+  longitude_deg = g.lon.getDecimalValue();
+  height_m = g.height;
+}
+
+// Sampling clock of one sensor: due at k/rate, k = 0, 1, ...; a product, so no summing drift.
+// When the caller steps slower than the rate the sensor samples once per call and skips the rest.
+class Schedule {
+ public:
+  explicit Schedule(double rate_hz) : period_s_(1.0 / rate_hz) { IBIS_CHECK(rate_hz > 0.0, "rate must be > 0"); }
+  bool due(double t_s) {
+    constexpr double kTol = 1e-9;
+    if (t_s < static_cast<double>(k_) * period_s_ - kTol) return false;
+    const auto k_now = static_cast<long long>(std::floor((t_s + kTol) / period_s_));
+    k_ = std::max(k_ + 1, k_now + 1);
+    return true;
+  }
+
+ private:
+  double period_s_;
+  long long k_{0};
+};
+
+// A body-fixed ray: origin and unit direction in B.
+struct BodyRay {
+  Vec3 origin_B;
+  Vec3 dir_B;
+};
+
+// Body-frame direction of the sensor's x axis after a yaw of psi about the sensor's own z: the fan
+// of a tilted 2D scanner lies in the sensor's tilted plane.
+Vec3 fanDirection(const Eigen::Matrix3d& R_BS, double psi_rad) {
+  return R_BS * Vec3(std::cos(psi_rad), std::sin(psi_rad), 0.0);
+}
+
+}  // namespace
+
+struct SensorSuite::Impl {
+  Impl(const SensorSuiteSpec& spec, const world::World& w, const Rng& run_rng)
+      : world(w),
+        caster(w),
+        contacts(w),
+        enu_frame(enuFrameOf(w.origin)),
+        scan_clock(spec.scanner.rate_hz),
+        gps_clock(spec.gps.rate_hz),
+        compass_clock(spec.compass.rate_hz),
+        incl_clock(spec.inclinometer.rate_hz),
+        imu_clock(spec.imu.rate_hz),
+        odo_clock(spec.odometry.rate_hz),
+        scan_rng(run_rng.child("sensor/" + spec.scanner.name)),
+        gps_rng(run_rng.child("sensor/" + spec.gps.name)),
+        compass_rng(run_rng.child("sensor/" + spec.compass.name)),
+        incl_rng(run_rng.child("sensor/" + spec.inclinometer.name)),
+        imu_rng(run_rng.child("sensor/" + spec.imu.name)) {
+    IBIS_CHECK(spec.scanner.beams >= 2, "scanner needs >= 2 beams");
+    const Eigen::Matrix3d R_scan = spec.scanner.mount.rotation();
+    scan_origin_B = spec.scanner.mount.position();
+    scan_dir_B.reserve(spec.scanner.beams);
+    for (int i = 0; i < spec.scanner.beams; ++i) scan_dir_B.push_back(fanDirection(R_scan, spec.scanner.beamAngle(i)));
+
+    for (const auto& rf : spec.rangefinders) {
+      range_rays.push_back({rf.mount.position(), fanDirection(rf.mount.rotation(), 0.0)});
+      range_clocks.emplace_back(rf.rate_hz);
+      range_rngs.push_back(run_rng.child("sensor/" + rf.name));
+    }
+    // Radar fan: the axis, then every 2 deg outwards, plus the cone edges.
+    constexpr double kRadarStepRad = deg2rad(2.0);
+    for (const auto& rd : spec.radars) {
+      const Eigen::Matrix3d R = rd.mount.rotation();
+      const double half = rd.cone_half_angle_rad;
+      std::vector<Vec3> dirs{fanDirection(R, 0.0)};
+      for (int k = 1; k * kRadarStepRad < half - 1e-9; ++k) {
+        dirs.push_back(fanDirection(R, k * kRadarStepRad));
+        dirs.push_back(fanDirection(R, -k * kRadarStepRad));
+      }
+      dirs.push_back(fanDirection(R, half));
+      dirs.push_back(fanDirection(R, -half));
+      radar_dirs_B.push_back(std::move(dirs));
+      radar_origin_B.push_back(rd.mount.position());
+      radar_clocks.emplace_back(rd.rate_hz);
+    }
+    for (const auto& b : spec.bumpers) {
+      // The strip: depth_m inside the face plus depth_m beyond it, across the full width and height.
+      const double face_x = (b.front ? 0.5 : -0.5) * spec.body.length_m;
+      bumper_fp.push_back({2.0 * b.depth_m, spec.body.width_m, spec.body.height_m, face_x});
+    }
+  }
+
+  void run(const SensorSuiteSpec& spec, const robot::PlatformState& truth, double t_s, SensorFrame& f, bool force);
+
+  // Ray from a body-fixed origin/direction for the planar pose (c, s = cos/sin of the body yaw).
+  [[nodiscard]] Ray3 worldRay(const Pose2& X_WB, double c, double s, const Vec3& o_B, const Vec3& d_B) const {
+    Ray3 r;
+    r.origin_W = Vec3(X_WB.x_m + c * o_B.x() - s * o_B.y(), X_WB.y_m + s * o_B.x() + c * o_B.y(),
+                      world.ground_z_m + o_B.z());
+    r.dir_W = Vec3(c * d_B.x() - s * d_B.y(), s * d_B.x() + c * d_B.y(), d_B.z());
+    return r;
+  }
+
+  const world::World& world;
+  world::RayCaster caster;
+  world::ContactChecker contacts;
+  mrpt::poses::CPose3D enu_frame;  // cached: computed once per world origin
+
+  Vec3 scan_origin_B;
+  std::vector<Vec3> scan_dir_B;
+  std::vector<BodyRay> range_rays;
+  std::vector<Vec3> radar_origin_B;
+  std::vector<std::vector<Vec3>> radar_dirs_B;
+  std::vector<world::Footprint> bumper_fp;
+
+  Schedule scan_clock, gps_clock, compass_clock, incl_clock, imu_clock, odo_clock;
+  std::vector<Schedule> range_clocks, radar_clocks;
+
+  Rng scan_rng, gps_rng, compass_rng, incl_rng, imu_rng;
+  std::vector<Rng> range_rngs;
+};
+
+SensorSuite::SensorSuite(const SensorSuiteSpec& spec, const world::World& world, const Rng& run_rng)
+    : spec_(spec), impl_(std::make_unique<Impl>(spec, world, run_rng)) {}
+
+SensorSuite::~SensorSuite() = default;
+
+SensorFrame SensorSuite::makeFrame() const {
+  SensorFrame f;
+  f.scan.range_m.assign(spec_.scanner.beams, spec_.scanner.range_max_m);
+  f.scan.valid.assign(spec_.scanner.beams, 0);
+  f.ranges.resize(spec_.rangefinders.size());
+  f.radars.resize(spec_.radars.size());
+  f.bumpers.resize(spec_.bumpers.size());
+  return f;
+}
+
+namespace {
+
+void sizeFrame(const SensorSuiteSpec& spec, SensorFrame& f) {
+  const auto beams = static_cast<std::size_t>(spec.scanner.beams);
+  if (f.scan.range_m.size() != beams) f.scan.range_m.assign(beams, spec.scanner.range_max_m);
+  if (f.scan.valid.size() != beams) f.scan.valid.assign(beams, 0);
+  if (f.ranges.size() != spec.rangefinders.size()) f.ranges.resize(spec.rangefinders.size());
+  if (f.radars.size() != spec.radars.size()) f.radars.resize(spec.radars.size());
+  if (f.bumpers.size() != spec.bumpers.size()) f.bumpers.resize(spec.bumpers.size());
+}
+
+void clearFresh(SensorFrame& f) {
+  f.scan.fresh = false;
+  for (auto& r : f.ranges) r.fresh = false;
+  for (auto& r : f.radars) r.fresh = false;
+  for (auto& r : f.bumpers) r.fresh = false;
+  f.gps.fresh = f.compass.fresh = f.inclinometer.fresh = f.imu.fresh = f.odometry.fresh = false;
+}
+
+// Gaussian noise, without touching the stream when the spec says "noise free".
+double noise(Rng& rng, double stddev) { return stddev > 0.0 ? rng.gaussian(0.0, stddev) : 0.0; }
+
+}  // namespace
+
+// All sampling lives here; `force` bypasses (and leaves alone) the schedules (sampleAll).
+void SensorSuite::Impl::run(const SensorSuiteSpec& spec, const robot::PlatformState& truth, double t_s,
+                            SensorFrame& f, bool force) {
+  Impl& im = *this;
+  sizeFrame(spec, f);
+  clearFresh(f);
+  f.t_s = t_s;
+  const Pose2& X = truth.X_WB;
+  const double c = std::cos(X.yaw_rad), s = std::sin(X.yaw_rad);
+  auto due = [&](Schedule& clk) { return force || clk.due(t_s); };
+
+  if (due(im.scan_clock)) {
+    const ScannerSpec& sc = spec.scanner;
+    ScanReading& r = f.scan;
+    for (int i = 0; i < sc.beams; ++i) {
+      const world::RayHit hit = im.caster.cast(im.worldRay(X, c, s, im.scan_origin_B, im.scan_dir_B[i]), sc.range_max_m);
+      if (hit.hit()) {
+        r.range_m[i] = std::clamp(hit.range_m + noise(im.scan_rng, sc.noise_std_m), sc.range_min_m, sc.range_max_m);
+        r.valid[i] = 1;
+      } else {
+        r.range_m[i] = sc.range_max_m;
+        r.valid[i] = 0;
+      }
+    }
+    r.t_s = t_s;
+    r.fresh = true;
+  }
+
+  for (std::size_t k = 0; k < spec.rangefinders.size(); ++k) {
+    if (!due(im.range_clocks[k])) continue;
+    const RangefinderSpec& rf = spec.rangefinders[k];
+    const BodyRay& br = im.range_rays[k];
+    const world::RayHit hit = im.caster.cast(im.worldRay(X, c, s, br.origin_B, br.dir_B), rf.range_max_m);
+    RangeReading& r = f.ranges[k];
+    r.echo = hit.hit() && hit.range_m >= rf.range_min_m && hit.range_m <= rf.range_max_m;
+    r.range_m = r.echo ? std::clamp(hit.range_m + noise(im.range_rngs[k], rf.noise_std_m), rf.range_min_m,
+                                    rf.range_max_m)
+                       : rf.range_max_m;
+    r.t_s = t_s;
+    r.fresh = true;
+  }
+
+  for (std::size_t k = 0; k < spec.radars.size(); ++k) {
+    if (!due(im.radar_clocks[k])) continue;
+    const RadarSpec& rd = spec.radars[k];
+    bool presence = false;
+    for (const Vec3& d_B : im.radar_dirs_B[k]) {
+      const world::RayHit hit = im.caster.cast(im.worldRay(X, c, s, im.radar_origin_B[k], d_B), rd.range_max_m);
+      // Only standing objects reflect: the ground (and the inside of a pit) does not count.
+      const bool object = hit.kind == world::HitKind::Box || hit.kind == world::HitKind::Cylinder;
+      if (object && hit.range_m >= rd.range_min_m && hit.range_m <= rd.range_max_m) {
+        presence = true;
+        break;
+      }
+    }
+    f.radars[k].presence = presence;
+    f.radars[k].t_s = t_s;
+    f.radars[k].fresh = true;
+  }
+
+  {  // bumpers are switches: read on every call
+    for (std::size_t k = 0; k < spec.bumpers.size(); ++k) {
+      bool contact = false;
+      if (im.contacts.inContact(X, im.bumper_fp[k])) {
+        // A pit under the strip is not something a bumper can feel.
+        for (const world::Contact& ct : im.contacts.contacts(X, im.bumper_fp[k])) contact = contact || ct.kind != 3;
+      }
+      f.bumpers[k].contact = contact;
+      f.bumpers[k].t_s = t_s;
+      f.bumpers[k].fresh = true;
+    }
+  }
+
+  if (due(im.gps_clock)) {
+    const GpsSpec& g = spec.gps;
+    const Vec2 p = X.transformPoint(Vec2(g.antenna.x_m, g.antenna.y_m));
+    // ENU relative to the geodetic origin, which sits on the ground at x = y = 0.
+    const Vec3 enu(p.x() + noise(im.gps_rng, g.noise_std_m), p.y() + noise(im.gps_rng, g.noise_std_m),
+                   g.antenna.z_m + noise(im.gps_rng, g.noise_vertical_std_m));
+    GpsReading& r = f.gps;
+    enuToGeodeticWith(im.enu_frame, enu, r.latitude_deg, r.longitude_deg, r.altitude_m);
+    r.fix_quality = 1;
+    r.satellites = g.satellites;
+    r.hdop = g.hdop;
+    r.t_s = t_s;
+    r.fresh = true;
+  }
+
+  if (due(im.compass_clock)) {
+    f.compass.yaw_rad = wrapAngle(X.yaw_rad + noise(im.compass_rng, spec.compass.noise_std_rad));
+    f.compass.t_s = t_s;
+    f.compass.fresh = true;
+  }
+
+  if (due(im.incl_clock)) {
+    // Flat world: the body is level, the inclinometers read their noise.
+    f.inclinometer.roll_rad = noise(im.incl_rng, spec.inclinometer.noise_std_rad);
+    f.inclinometer.pitch_rad = noise(im.incl_rng, spec.inclinometer.noise_std_rad);
+    f.inclinometer.t_s = t_s;
+    f.inclinometer.fresh = true;
+  }
+
+  if (due(im.imu_clock)) {
+    const ImuSpec& u = spec.imu;
+    f.imu.gyro_z_radps = truth.omega_radps + u.gyro_bias_radps + noise(im.imu_rng, u.gyro_noise_std_radps);
+    f.imu.accel_x_mps2 = truth.accel_x_mps2 + noise(im.imu_rng, u.accel_noise_std_mps2);
+    f.imu.accel_y_mps2 = truth.v_mps * truth.omega_radps + noise(im.imu_rng, u.accel_noise_std_mps2);  // centripetal
+    f.imu.t_s = t_s;
+    f.imu.fresh = true;
+  }
+
+  if (due(im.odo_clock)) {
+    OdometryReading& r = f.odometry;
+    r.X_OB = truth.X_OB_encoders;
+    r.v_mps = truth.encoder_v_mps;
+    r.omega_radps = truth.encoder_omega_radps;
+    r.left_wheel_mps = truth.encoder_left_mps;
+    r.right_wheel_mps = truth.encoder_right_mps;
+    r.t_s = t_s;
+    r.fresh = true;
+  }
+}
+
+void SensorSuite::sample(const robot::PlatformState& truth, double t_s, SensorFrame& frame) {
+  impl_->run(spec_, truth, t_s, frame, false);
+}
+
+void SensorSuite::sampleAll(const robot::PlatformState& truth, double t_s, SensorFrame& frame) {
+  impl_->run(spec_, truth, t_s, frame, true);
+}
+
+void enuToGeodetic(const GeodeticOrigin& origin, const Vec3& p_enu_m, double& latitude_deg,
+                   double& longitude_deg, double& height_m) {
+  enuToGeodeticWith(enuFrameOf(origin), p_enu_m, latitude_deg, longitude_deg, height_m);
+}
+
+Vec3 geodeticToEnu(const GeodeticOrigin& origin, double latitude_deg, double longitude_deg, double height_m) {
+  mrpt::math::TPoint3D enu;
+  topo::geodeticToENU_WGS84(topo::TGeodeticCoords(latitude_deg, longitude_deg, height_m), enu, toMrpt(origin));
+  return {enu.x, enu.y, enu.z};
+}
+
+}  // namespace ibis::sensors

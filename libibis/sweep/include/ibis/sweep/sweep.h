@@ -1,0 +1,72 @@
+#pragma once
+/// Sweeps: one base experiment, factors expanded into episodes (failure sets × fault types ×
+/// onset times × seeds × worlds), run in parallel worker processes, streamed to results.csv in
+/// episode order (byte-identical whatever the number of workers), resumable, with per-factor
+/// aggregate tables (mean and 95 % confidence interval).
+///
+///   name: single_failures
+///   experiment: sim1.yaml                 # the base (world, robot, controller, start, goal, Tmax)
+///   factors:
+///     failed_sensors:                     # exactly one of:
+///       each_of: [FL, FC, FR, scanner]    #   every single sensor (+ the nominal run unless include_nominal: false)
+///       # subsets_of: [FL, FC, FR]        #   every subset, the empty set included (2^n)
+///       # k_subsets_of: {sensors: [...], k: 2}
+///       # sets: [[], [FR], [FR, FL]]      #   explicit sets
+///     include_nominal: true               # optional, for each_of / k_subsets_of
+///     faults: [{type: comm_error}]        # fault templates (type + parameters), applied to every failed sensor
+///     onset_s: [1.0]                      # fault onset times
+///     seeds: [1, 2, 3, 4]                 # or {from: 1, to: 4}
+///     worlds: [../../maps/paper.yaml]     # optional: other worlds with the same start/goal
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ibis/experiment/experiment_spec.h"
+
+namespace ibis::sweep {
+
+struct Episode {
+  std::size_t index{0};
+  std::size_t base{0};                     ///< index into SweepSpec::bases (one per world)
+  std::vector<std::string> failed_sensors;
+  std::size_t fault_template{0};           ///< index into SweepSpec::fault_templates
+  double onset_s{0.0};
+  experiment::RunSpec run;                             ///< name, seed and the faults of this episode
+};
+
+struct SweepSpec {
+  std::string name;
+  std::string source_file;
+  std::vector<experiment::ExperimentSpec> bases;        ///< the base experiment on each world
+  std::vector<std::string> world_names;
+  std::vector<std::string> fault_template_names;  ///< e.g. "comm_error", "noise(sigma_m=0.5)"
+  std::vector<Episode> episodes;
+};
+
+/// Loads and validates a sweep file and expands it. Every episode's fault schedule is parsed
+/// and validated here, before anything runs; a factor that expands to nothing is an error.
+[[nodiscard]] SweepSpec loadSweep(const std::string& path);
+
+struct SweepOptions {
+  std::string out_dir;
+  int jobs{1};
+  bool resume{false};
+  bool progress{false};  ///< a progress bar on stderr (only when it is a terminal)
+};
+
+struct SweepReport {
+  std::size_t episodes_total{0};
+  std::size_t episodes_run{0};      ///< in this invocation
+  std::size_t episodes_skipped{0};  ///< already in results.csv (--resume)
+  double wall_s{0.0};
+};
+
+/// Runs the sweep into out_dir: results.csv (one row per episode, in episode order),
+/// timings.csv (wall-clock per episode, not part of the results), summary.md and summary.csv
+/// (per factor level: episodes, success rate, mean and 95 % CI of each index).
+SweepReport runSweep(const SweepSpec& spec, const SweepOptions& options);
+
+/// The aggregate tables of an existing results.csv (Markdown); also writes summary.csv beside it.
+std::string aggregateResults(const std::string& results_csv, const std::string& summary_csv);
+
+}  // namespace ibis::sweep
