@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "ibis/core/error.h"
+#include "ibis/io/files.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"ibis: IBIS semiautonomy under sensor failures (simulator, controller, experiments)"};
@@ -25,6 +26,9 @@ int main(int argc, char** argv) {
   } catch (const ibis::ConfigError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const ibis::io::OutputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return 1;

@@ -1,5 +1,7 @@
 #include "ibis/calibration/calibration.h"
 
+#include "ibis/core/format.h"
+
 #include <ceres/ceres.h>
 
 #include <algorithm>
@@ -16,12 +18,6 @@ namespace ibis::calibration {
 namespace {
 
 using control::ControllerParams;
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
 
 [[noreturn]] void optionError(const std::string& what, const std::string& msg) {
   throw ConfigError(Where{"", 0, what}, msg);
@@ -209,7 +205,7 @@ class LogCallback final : public ceres::IterationCallback {
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     if (log_) {
       std::ostringstream os;
-      os << "  start " << start_ << " iteration " << s.iteration << ": cost " << fmt("%.5f", s.cost)
+      os << "  start " << start_ << " iteration " << s.iteration << ": cost " << format::fixed(s.cost, 5)
          << (s.step_is_successful ? "" : " (step rejected)");
       log_(os.str());
     }
@@ -281,7 +277,7 @@ CalibrationResult calibrate(const experiment::ExperimentSpec& spec, const experi
     st.iterations = static_cast<int>(summary.iterations.size()) - 1;
     st.termination = summary.message;
     if (o.log)
-      o.log("start " + std::to_string(k) + ": cost " + fmt("%.5f", st.cost0) + " -> " + fmt("%.5f", st.cost) + " in " +
+      o.log("start " + std::to_string(k) + ": cost " + format::fixed(st.cost0, 5) + " -> " + format::fixed(st.cost, 5) + " in " +
             std::to_string(st.iterations) + " iterations (" + summary.message + ")");
     result.starts.push_back(std::move(st));
     if (result.starts.back().cost < result.starts[static_cast<std::size_t>(result.best_start)].cost)
@@ -309,15 +305,15 @@ std::string calibratedControllerYaml(const CalibrationResult& r, const std::stri
   os << "\n# reference: " << r.reference.source << "\n";
   os << "# fitted parameters: value [bounds] (base value)\n";
   for (std::size_t i = 0; i < r.params.size(); ++i)
-    os << "#   " << r.params[i].name << ": " << fmt("%.6g", r.fitted[i]) << " [" << fmt("%g", r.params[i].lo) << ", "
-       << fmt("%g", r.params[i].hi) << "] (" << fmt("%.6g", r.initial[i]) << ")\n";
+    os << "#   " << r.params[i].name << ": " << format::general(r.fitted[i], 6) << " [" << format::general(r.params[i].lo) << ", "
+       << format::general(r.params[i].hi) << "] (" << format::general(r.initial[i], 6) << ")\n";
   os << "# residuals (relative error of the seed mean; collisions: share of seeds): base -> fitted\n";
   for (int k = 0; k < kCalibResiduals; ++k) {
     const std::string name = k < 6 ? kCalibIndexNames[static_cast<std::size_t>(k)] : "collisions";
-    os << "#   " << name << ": " << fmt("%+.4f", r.before.residual[static_cast<std::size_t>(k)]) << " -> "
-       << fmt("%+.4f", r.after.residual[static_cast<std::size_t>(k)]) << "\n";
+    os << "#   " << name << ": " << format::fixed(r.before.residual[static_cast<std::size_t>(k)], 4, true) << " -> "
+       << format::fixed(r.after.residual[static_cast<std::size_t>(k)], 4, true) << "\n";
   }
-  os << "# cost 0.5 sum r^2: " << fmt("%.6f", r.before.cost) << " -> " << fmt("%.6f", r.after.cost) << " (best of "
+  os << "# cost 0.5 sum r^2: " << format::fixed(r.before.cost, 6) << " -> " << format::fixed(r.after.cost, 6) << " (best of "
      << r.starts.size() << " starts: start " << r.best_start << "; " << r.simulations << " closed-loop runs)\n";
   os << "# every other value is the base controller's.\n";
   os << control::toYaml(r.controller);
@@ -348,7 +344,7 @@ std::string formatCalibrationTable(const CalibrationResult& r) {
   std::snprintf(buf, sizeof buf, "%-24s %11s %7d/%zu %12s %7d/%zu\n", "collided", "", r.before.collided, r.seeds.size(),
                 "", r.after.collided, r.seeds.size());
   os << buf;
-  os << "cost 0.5 sum r^2: " << fmt("%.5f", r.before.cost) << " -> " << fmt("%.5f", r.after.cost) << "\n";
+  os << "cost 0.5 sum r^2: " << format::fixed(r.before.cost, 5) << " -> " << format::fixed(r.after.cost, 5) << "\n";
   return os.str();
 }
 

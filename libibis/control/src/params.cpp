@@ -1,4 +1,5 @@
 #include "ibis/control/params.h"
+#include "ibis/core/format.h"
 
 #include <cmath>
 #include <cstdio>
@@ -197,18 +198,13 @@ void parseDetection(const io::Node& n, DetectionParams& p) {
 }
 
 // --- writing back
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-std::string deg(double rad) { return num(rad2deg(rad)); }
+std::string deg(double rad) { return format::exact(rad2deg(rad)); }
 
 void writeWeights(std::ostringstream& os, const char* indent, const WeightSet& w) {
-  os << indent << "c1: " << num(w.c1) << "\n"
-     << indent << "c2: " << num(w.c2) << "\n"
-     << indent << "c3: " << num(w.c3) << "\n"
-     << indent << "c4: " << num(w.c4) << "\n";
+  os << indent << "c1: " << format::exact(w.c1) << "\n"
+     << indent << "c2: " << format::exact(w.c2) << "\n"
+     << indent << "c3: " << format::exact(w.c3) << "\n"
+     << indent << "c4: " << format::exact(w.c4) << "\n";
 }
 
 }  // namespace
@@ -251,107 +247,107 @@ ControllerParams loadControllerParams(const std::string& path) {
 
 std::string toYaml(const ControllerParams& p) {
   std::ostringstream os;
-  os << "control_rate_hz: " << num(p.control_rate_hz) << "\n"
-     << "semiautonomy_speed_max_mps: " << num(p.semiautonomy_speed_max_mps) << "\n"
-     << "goal_reach_tolerance_m: " << num(p.goal_reach_tolerance_m) << "\n"
-     << "track_eff_factor: " << num(p.track_eff_factor) << "\n";
-  if (p.operator_abort_t_s) os << "operator_abort_t_s: " << num(*p.operator_abort_t_s) << "\n";
+  os << "control_rate_hz: " << format::exact(p.control_rate_hz) << "\n"
+     << "semiautonomy_speed_max_mps: " << format::exact(p.semiautonomy_speed_max_mps) << "\n"
+     << "goal_reach_tolerance_m: " << format::exact(p.goal_reach_tolerance_m) << "\n"
+     << "track_eff_factor: " << format::exact(p.track_eff_factor) << "\n";
+  if (p.operator_abort_t_s) os << "operator_abort_t_s: " << format::exact(*p.operator_abort_t_s) << "\n";
   os << "heading:\n"
-     << "  gain_per_s: " << num(p.heading.gain_per_s) << "\n"
-     << "  omega_max_radps: " << num(p.heading.omega_max_radps) << "\n";
+     << "  gain_per_s: " << format::exact(p.heading.gain_per_s) << "\n"
+     << "  omega_max_radps: " << format::exact(p.heading.omega_max_radps) << "\n";
   const SpeedParams& s = p.speed;
   os << "speed:\n"
-     << "  goal_slowdown_distance_m: " << num(s.goal_slowdown_distance_m) << "\n"
-     << "  obstacle_stop_distance_m: " << num(s.obstacle_stop_distance_m) << "\n"
-     << "  obstacle_slowdown_distance_m: " << num(s.obstacle_slowdown_distance_m) << "\n"
-     << "  corridor_half_width_m: " << num(s.corridor_half_width_m) << "\n"
-     << "  avoid_speed_share: " << num(s.avoid_speed_share) << "\n"
-     << "  proximity_slowdown_m: " << num(s.proximity_slowdown_m) << "\n"
-     << "  proximity_speed_min: " << num(s.proximity_speed_min) << "\n"
-     << "  footprint_half_length_m: " << num(s.footprint_half_length_m) << "\n"
-     << "  footprint_half_width_m: " << num(s.footprint_half_width_m) << "\n";
+     << "  goal_slowdown_distance_m: " << format::exact(s.goal_slowdown_distance_m) << "\n"
+     << "  obstacle_stop_distance_m: " << format::exact(s.obstacle_stop_distance_m) << "\n"
+     << "  obstacle_slowdown_distance_m: " << format::exact(s.obstacle_slowdown_distance_m) << "\n"
+     << "  corridor_half_width_m: " << format::exact(s.corridor_half_width_m) << "\n"
+     << "  avoid_speed_share: " << format::exact(s.avoid_speed_share) << "\n"
+     << "  proximity_slowdown_m: " << format::exact(s.proximity_slowdown_m) << "\n"
+     << "  proximity_speed_min: " << format::exact(s.proximity_speed_min) << "\n"
+     << "  footprint_half_length_m: " << format::exact(s.footprint_half_length_m) << "\n"
+     << "  footprint_half_width_m: " << format::exact(s.footprint_half_width_m) << "\n";
   const VfhParams& v = p.vfh;
   os << "vfh:\n"
      << "  sector_width_deg: " << deg(v.sector_width_rad) << "\n"
      << "  span_deg: " << deg(v.span_rad) << "\n"
-     << "  robot_radius_m: " << num(v.robot_radius_m) << "\n"
-     << "  safety_distance_m: " << num(v.safety_distance_m) << "\n"
-     << "  threshold_low: " << num(v.threshold_low) << "\n"
-     << "  threshold_high: " << num(v.threshold_high) << "\n"
-     << "  a: " << num(v.a) << "\n"
-     << "  b: " << num(v.b) << "\n"
-     << "  d_max_m: " << num(v.d_max_m) << "\n"
+     << "  robot_radius_m: " << format::exact(v.robot_radius_m) << "\n"
+     << "  safety_distance_m: " << format::exact(v.safety_distance_m) << "\n"
+     << "  threshold_low: " << format::exact(v.threshold_low) << "\n"
+     << "  threshold_high: " << format::exact(v.threshold_high) << "\n"
+     << "  a: " << format::exact(v.a) << "\n"
+     << "  b: " << format::exact(v.b) << "\n"
+     << "  d_max_m: " << format::exact(v.d_max_m) << "\n"
      << "  wide_valley_deg: " << deg(v.wide_valley_rad) << "\n"
-     << "  mu1: " << num(v.mu1) << "\n"
-     << "  mu2: " << num(v.mu2) << "\n"
-     << "  mu3: " << num(v.mu3) << "\n"
-     << "  ground_tolerance_m: " << num(v.ground_tolerance_m) << "\n"
-     << "  density_stop: " << num(v.density_stop) << "\n"
-     << "  narrow_speed_factor: " << num(v.narrow_speed_factor) << "\n"
-     << "  heading_gain_per_s: " << num(v.heading_gain_per_s) << "\n"
-     << "  omega_max_radps: " << num(v.omega_max_radps) << "\n";
+     << "  mu1: " << format::exact(v.mu1) << "\n"
+     << "  mu2: " << format::exact(v.mu2) << "\n"
+     << "  mu3: " << format::exact(v.mu3) << "\n"
+     << "  ground_tolerance_m: " << format::exact(v.ground_tolerance_m) << "\n"
+     << "  density_stop: " << format::exact(v.density_stop) << "\n"
+     << "  narrow_speed_factor: " << format::exact(v.narrow_speed_factor) << "\n"
+     << "  heading_gain_per_s: " << format::exact(v.heading_gain_per_s) << "\n"
+     << "  omega_max_radps: " << format::exact(v.omega_max_radps) << "\n";
   const BraitenbergParams& b = p.braitenberg;
   os << "braitenberg:\n"
-     << "  ground_tolerance_m: " << num(b.ground_tolerance_m) << "\n"
-     << "  overhang_clearance_height_m: " << num(b.overhang_clearance_height_m) << "\n"
-     << "  proximity_near_m: " << num(b.proximity_near_m) << "\n"
-     << "  proximity_far_m: " << num(b.proximity_far_m) << "\n"
-     << "  hole_proximity: " << num(b.hole_proximity) << "\n"
-     << "  slow_gain: " << num(b.slow_gain) << "\n"
-     << "  turn_gain: " << num(b.turn_gain) << "\n"
-     << "  side_weight: " << num(b.side_weight) << "\n"
-     << "  centre_bias: " << num(b.centre_bias) << "\n"
-     << "  turn_speed_mps: " << num(b.turn_speed_mps) << "\n"
-     << "  memory_time_s: " << num(b.memory_time_s) << "\n"
-     << "  memory_range_m: " << num(b.memory_range_m) << "\n"
-     << "  memory_merge_m: " << num(b.memory_merge_m) << "\n";
+     << "  ground_tolerance_m: " << format::exact(b.ground_tolerance_m) << "\n"
+     << "  overhang_clearance_height_m: " << format::exact(b.overhang_clearance_height_m) << "\n"
+     << "  proximity_near_m: " << format::exact(b.proximity_near_m) << "\n"
+     << "  proximity_far_m: " << format::exact(b.proximity_far_m) << "\n"
+     << "  hole_proximity: " << format::exact(b.hole_proximity) << "\n"
+     << "  slow_gain: " << format::exact(b.slow_gain) << "\n"
+     << "  turn_gain: " << format::exact(b.turn_gain) << "\n"
+     << "  side_weight: " << format::exact(b.side_weight) << "\n"
+     << "  centre_bias: " << format::exact(b.centre_bias) << "\n"
+     << "  turn_speed_mps: " << format::exact(b.turn_speed_mps) << "\n"
+     << "  memory_time_s: " << format::exact(b.memory_time_s) << "\n"
+     << "  memory_range_m: " << format::exact(b.memory_range_m) << "\n"
+     << "  memory_merge_m: " << format::exact(b.memory_merge_m) << "\n";
   if (!b.sensors.empty()) {
     os << "  sensors:\n";
     for (const auto& w : b.sensors)
-      os << "    \"" << w.name << "\": {slow: " << num(w.slow) << ", left: " << num(w.left)
-         << ", right: " << num(w.right) << "}\n";
+      os << "    \"" << w.name << "\": {slow: " << format::exact(w.slow) << ", left: " << format::exact(w.left)
+         << ", right: " << format::exact(w.right) << "}\n";
   }
   os << "weights:\n";
   writeWeights(os, "  ", p.weights);
   os << "alpha:\n  law: " << toString(p.alpha.kind) << "\n";
   if (p.alpha.kind == AlphaLaw::Kind::Table) {
     os << "  table: [";
-    for (std::size_t i = 0; i < p.alpha.table.size(); ++i) os << (i ? ", " : "") << num(p.alpha.table[i]);
+    for (std::size_t i = 0; i < p.alpha.table.size(); ++i) os << (i ? ", " : "") << format::exact(p.alpha.table[i]);
     os << "]\n";
   }
   const WaterTankParams& w = p.water_tank;
   os << "water_tank:\n"
      << "  enabled: " << (w.enabled ? "true" : "false") << "\n"
-     << "  capacity_m: " << num(w.capacity_m) << "\n"
-     << "  k_exp: " << num(w.k_exp) << "\n"
-     << "  leak_mps: " << num(w.leak_mps) << "\n"
-     << "  follow_capacity_factor: " << num(w.follow_capacity_factor) << "\n"
-     << "  leave_progress_m: " << num(w.leave_progress_m) << "\n"
-     << "  front_blocked_distance_m: " << num(w.front_blocked_distance_m) << "\n"
+     << "  capacity_m: " << format::exact(w.capacity_m) << "\n"
+     << "  k_exp: " << format::exact(w.k_exp) << "\n"
+     << "  leak_mps: " << format::exact(w.leak_mps) << "\n"
+     << "  follow_capacity_factor: " << format::exact(w.follow_capacity_factor) << "\n"
+     << "  leave_progress_m: " << format::exact(w.leave_progress_m) << "\n"
+     << "  front_blocked_distance_m: " << format::exact(w.front_blocked_distance_m) << "\n"
      << "  leave_max_bearing_deg: " << deg(w.leave_max_bearing_rad) << "\n"
      << "  leave_max_bearing_no_scanner_deg: " << deg(w.leave_max_bearing_no_scanner_rad) << "\n"
-     << "  clear_check_distance_m: " << num(w.clear_check_distance_m) << "\n";
+     << "  clear_check_distance_m: " << format::exact(w.clear_check_distance_m) << "\n";
   const FollowParams& f = p.follow;
   os << "follow:\n"
-     << "  distance_set_m: " << num(f.distance_set_m) << "\n"
-     << "  gain_rad_per_m: " << num(f.gain_rad_per_m) << "\n"
+     << "  distance_set_m: " << format::exact(f.distance_set_m) << "\n"
+     << "  gain_rad_per_m: " << format::exact(f.gain_rad_per_m) << "\n"
      << "  max_angle_deg: " << deg(f.max_angle_rad) << "\n"
-     << "  front_turn_distance_m: " << num(f.front_turn_distance_m) << "\n"
+     << "  front_turn_distance_m: " << format::exact(f.front_turn_distance_m) << "\n"
      << "  front_turn_angle_deg: " << deg(f.front_turn_angle_rad) << "\n"
      << "  search_angle_deg: " << deg(f.search_angle_rad) << "\n"
-     << "  look_ahead_m: " << num(f.look_ahead_m) << "\n"
-     << "  look_behind_m: " << num(f.look_behind_m) << "\n"
+     << "  look_ahead_m: " << format::exact(f.look_ahead_m) << "\n"
+     << "  look_behind_m: " << format::exact(f.look_behind_m) << "\n"
      << "  weights:\n";
   writeWeights(os, "    ", f.weights);
   const DetectionParams& d = p.detection;
   os << "detection:\n"
      << "  enabled: " << (d.enabled ? "true" : "false") << "\n"
-     << "  sentinel_m: " << num(d.sentinel_m) << "\n"
-     << "  sentinel_tolerance_m: " << num(d.sentinel_tolerance_m) << "\n"
-     << "  scanner_sentinel_fraction: " << num(d.scanner_sentinel_fraction) << "\n"
-     << "  silence_timeout_periods: " << num(d.silence_timeout_periods) << "\n"
-     << "  silence_margin_s: " << num(d.silence_margin_s) << "\n"
-     << "  startup_timeout_s: " << num(d.startup_timeout_s) << "\n"
+     << "  sentinel_m: " << format::exact(d.sentinel_m) << "\n"
+     << "  sentinel_tolerance_m: " << format::exact(d.sentinel_tolerance_m) << "\n"
+     << "  scanner_sentinel_fraction: " << format::exact(d.scanner_sentinel_fraction) << "\n"
+     << "  silence_timeout_periods: " << format::exact(d.silence_timeout_periods) << "\n"
+     << "  silence_margin_s: " << format::exact(d.silence_margin_s) << "\n"
+     << "  startup_timeout_s: " << format::exact(d.startup_timeout_s) << "\n"
      << "  latch_after_out_of_envelope: " << d.latch_after_out_of_envelope << "\n"
      << "  recovery_valid_samples: " << d.recovery_valid_samples << "\n";
   return os.str();

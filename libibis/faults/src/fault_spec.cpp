@@ -1,4 +1,5 @@
 #include "ibis/faults/fault_spec.h"
+#include "ibis/core/format.h"
 
 #include <cmath>
 #include <cstdio>
@@ -15,12 +16,6 @@ std::string joined(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
   return s;
-}
-
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
 }
 
 /// The parameter keys of a type for a sensor kind (beyond sensor, type, onset_s, end_s, beams_deg).
@@ -59,7 +54,7 @@ double angleParam(const io::Node& n, const std::string& key_rad, const std::stri
   const std::string key = r ? key_rad : key_deg;
   const double lim = r ? 2.0 * M_PI : 360.0;
   const double v = n.requireDouble(key, positive ? 0.0 : -lim, lim);
-  if (positive && !(v > 0.0)) n.at(key).fail("must be > 0, got " + num(v));
+  if (positive && !(v > 0.0)) n.at(key).fail("must be > 0, got " + format::exact(v));
   return r ? v : deg2rad(v);
 }
 
@@ -129,7 +124,7 @@ FaultSpec parseOne(const io::Node& n, const SensorSuiteSpec& s) {
   f.onset_s = n.requireDouble("onset_s", 0.0);
   if (n.has("end_s")) {
     const double e = n.requireDouble("end_s", 0.0);
-    if (!(e > f.onset_s)) n.at("end_s").fail("must be > onset_s (" + num(f.onset_s) + "), got " + num(e));
+    if (!(e > f.onset_s)) n.at("end_s").fail("must be > onset_s (" + format::exact(f.onset_s) + "), got " + format::exact(e));
     f.end_s = e;
   }
 
@@ -139,15 +134,15 @@ FaultSpec parseOne(const io::Node& n, const SensorSuiteSpec& s) {
     const double half = rad2deg(0.5 * s.scanner.fov_rad) + 1e-9;
     for (std::size_t i = 0; i < 2; ++i)
       if (std::fabs(v[i]) > half)
-        (*b)[i].fail("beam angle " + num(v[i]) + " deg lies outside the scanner's field of view [-" +
-                     num(half - 1e-9) + ", " + num(half - 1e-9) + "] deg");
-    if (v[0] > v[1]) b->fail("from_deg must be <= to_deg, got [" + num(v[0]) + ", " + num(v[1]) + "]");
+        (*b)[i].fail("beam angle " + format::exact(v[i]) + " deg lies outside the scanner's field of view [-" +
+                     format::exact(half - 1e-9) + ", " + format::exact(half - 1e-9) + "] deg");
+    if (v[0] > v[1]) b->fail("from_deg must be <= to_deg, got [" + format::exact(v[0]) + ", " + format::exact(v[1]) + "]");
     int covered = 0;
     for (int i = 0; i < s.scanner.beams; ++i) {
       const double a = rad2deg(s.scanner.beamAngle(i));
       if (a >= v[0] - 1e-6 && a <= v[1] + 1e-6) ++covered;
     }
-    if (covered == 0) b->fail("no scanner beam lies within [" + num(v[0]) + ", " + num(v[1]) + "] deg");
+    if (covered == 0) b->fail("no scanner beam lies within [" + format::exact(v[0]) + ", " + format::exact(v[1]) + "] deg");
     f.beams_deg = std::make_pair(v[0], v[1]);
   }
 
@@ -158,7 +153,7 @@ FaultSpec parseOne(const io::Node& n, const SensorSuiteSpec& s) {
       else if (f.kind == SensorKind::Imu) f.sigma_radps = angleParam(n, "sigma_radps", "sigma_degps", true);
       else {
         f.sigma_m = n.requireDouble("sigma_m", 0.0, 1000.0);
-        if (!(f.sigma_m > 0.0)) n.at("sigma_m").fail("must be > 0, got " + num(f.sigma_m));
+        if (!(f.sigma_m > 0.0)) n.at("sigma_m").fail("must be > 0, got " + format::exact(f.sigma_m));
       }
       break;
     case T::Bias:
@@ -168,19 +163,19 @@ FaultSpec parseOne(const io::Node& n, const SensorSuiteSpec& s) {
       break;
     case T::Scale:
       f.scale = n.requireDouble("scale", 0.0, 100.0);
-      if (!(f.scale > 0.0)) n.at("scale").fail("must be > 0, got " + num(f.scale));
+      if (!(f.scale > 0.0)) n.at("scale").fail("must be > 0, got " + format::exact(f.scale));
       break;
     case T::MaxRangeGlitch:
     case T::Spurious: f.probability = n.requireDouble("probability", 0.0, 1.0); break;
     case T::Intermittent:
       f.period_s = n.requireDouble("period_s", 0.0, inf);
-      if (!(f.period_s > 0.0)) n.at("period_s").fail("must be > 0, got " + num(f.period_s));
+      if (!(f.period_s > 0.0)) n.at("period_s").fail("must be > 0, got " + format::exact(f.period_s));
       f.duty = n.requireDouble("duty", 0.0, 1.0);
       if (!(f.duty > 0.0)) n.at("duty").fail("must be in (0, 1] (the fraction of each period with no data), got 0");
       break;
     case T::Delayed:
       f.delay_s = n.requireDouble("delay_s", 0.0, 60.0);
-      if (!(f.delay_s > 0.0)) n.at("delay_s").fail("must be > 0, got " + num(f.delay_s));
+      if (!(f.delay_s > 0.0)) n.at("delay_s").fail("must be > 0, got " + format::exact(f.delay_s));
       break;
     case T::Slow: f.rate_factor = n.requireDouble("rate_factor", 1.0, 1e6); break;
     case T::Jump:
@@ -304,33 +299,33 @@ std::string toYaml(const std::vector<FaultSpec>& faults) {
   if (faults.empty()) return "[]\n";
   std::ostringstream os;
   for (const FaultSpec& f : faults) {
-    os << "- {sensor: \"" << f.sensor << "\", type: " << toString(f.type) << ", onset_s: " << num(f.onset_s);
-    if (f.end_s) os << ", end_s: " << num(*f.end_s);
-    if (f.beams_deg) os << ", beams_deg: [" << num(f.beams_deg->first) << ", " << num(f.beams_deg->second) << "]";
+    os << "- {sensor: \"" << f.sensor << "\", type: " << toString(f.type) << ", onset_s: " << format::exact(f.onset_s);
+    if (f.end_s) os << ", end_s: " << format::exact(*f.end_s);
+    if (f.beams_deg) os << ", beams_deg: [" << format::exact(f.beams_deg->first) << ", " << format::exact(f.beams_deg->second) << "]";
     switch (f.type) {
       case T::Noise:
-        if (f.kind == SensorKind::Compass) os << ", sigma_rad: " << num(f.sigma_rad);
-        else if (f.kind == SensorKind::Imu) os << ", sigma_radps: " << num(f.sigma_radps);
-        else os << ", sigma_m: " << num(f.sigma_m);
+        if (f.kind == SensorKind::Compass) os << ", sigma_rad: " << format::exact(f.sigma_rad);
+        else if (f.kind == SensorKind::Imu) os << ", sigma_radps: " << format::exact(f.sigma_radps);
+        else os << ", sigma_m: " << format::exact(f.sigma_m);
         break;
       case T::Bias:
-        if (f.kind == SensorKind::Compass) os << ", bias_rad: " << num(f.bias_rad);
-        else if (f.kind == SensorKind::Imu) os << ", bias_radps: " << num(f.bias_radps);
-        else os << ", bias_m: " << num(f.bias_m);
+        if (f.kind == SensorKind::Compass) os << ", bias_rad: " << format::exact(f.bias_rad);
+        else if (f.kind == SensorKind::Imu) os << ", bias_radps: " << format::exact(f.bias_radps);
+        else os << ", bias_m: " << format::exact(f.bias_m);
         break;
-      case T::Scale: os << ", scale: " << num(f.scale); break;
+      case T::Scale: os << ", scale: " << format::exact(f.scale); break;
       case T::MaxRangeGlitch:
-      case T::Spurious: os << ", probability: " << num(f.probability); break;
-      case T::Intermittent: os << ", period_s: " << num(f.period_s) << ", duty: " << num(f.duty); break;
-      case T::Delayed: os << ", delay_s: " << num(f.delay_s); break;
-      case T::Slow: os << ", rate_factor: " << num(f.rate_factor); break;
-      case T::Jump: os << ", east_m: " << num(f.east_m) << ", north_m: " << num(f.north_m); break;
+      case T::Spurious: os << ", probability: " << format::exact(f.probability); break;
+      case T::Intermittent: os << ", period_s: " << format::exact(f.period_s) << ", duty: " << format::exact(f.duty); break;
+      case T::Delayed: os << ", delay_s: " << format::exact(f.delay_s); break;
+      case T::Slow: os << ", rate_factor: " << format::exact(f.rate_factor); break;
+      case T::Jump: os << ", east_m: " << format::exact(f.east_m) << ", north_m: " << format::exact(f.north_m); break;
       case T::Drift:
-        os << ", drift_east_mps: " << num(f.drift_east_mps) << ", drift_north_mps: " << num(f.drift_north_mps);
+        os << ", drift_east_mps: " << format::exact(f.drift_east_mps) << ", drift_north_mps: " << format::exact(f.drift_north_mps);
         break;
       case T::Jam:
-        os << ", jam_duration_s: " << num(f.jam_duration_s) << ", jam_sigma_m: " << num(f.jam_sigma_m)
-           << ", jam_flap_probability: " << num(f.jam_flap_probability);
+        os << ", jam_duration_s: " << format::exact(f.jam_duration_s) << ", jam_sigma_m: " << format::exact(f.jam_sigma_m)
+           << ", jam_flap_probability: " << format::exact(f.jam_flap_probability);
         break;
       default: break;
     }

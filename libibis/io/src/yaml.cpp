@@ -1,4 +1,7 @@
 #include "ibis/io/yaml.h"
+#include "ibis/core/format.h"
+
+#include "ibis/io/files.h"
 
 #include <cctype>
 #include <cmath>
@@ -13,21 +16,9 @@ std::string childPath(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
-std::string fmtNum(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 }  // namespace
 
-Node Node::loadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(Where{path, 0, ""}, "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return loadString(ss.str(), path);
-}
+Node Node::loadFile(const std::string& path) { return loadString(readTextFile(path), path); }
 
 Node Node::loadString(const std::string& text, const std::string& name) {
   auto file = std::make_shared<const std::string>(name);
@@ -170,9 +161,9 @@ double Node::getDouble(const std::string& key, double default_value, double lo, 
   const Node n = at(key);
   const double v = n.asDouble();
   if (v < lo || v > hi) {
-    if (hi == kInf) n.fail("must be >= " + fmtNum(lo) + ", got " + fmtNum(v));
-    if (lo == -kInf) n.fail("must be <= " + fmtNum(hi) + ", got " + fmtNum(v));
-    n.fail("must be in [" + fmtNum(lo) + ", " + fmtNum(hi) + "], got " + fmtNum(v));
+    if (hi == kInf) n.fail("must be >= " + format::general(lo) + ", got " + format::general(v));
+    if (lo == -kInf) n.fail("must be <= " + format::general(hi) + ", got " + format::general(v));
+    n.fail("must be in [" + format::general(lo) + ", " + format::general(hi) + "], got " + format::general(v));
   }
   return v;
 }
@@ -186,7 +177,7 @@ double Node::getPositive(const std::string& key, double default_value) const {
   if (!has(key)) return default_value;
   const Node n = at(key);
   const double v = n.asDouble();
-  if (!(v > 0.0)) n.fail("must be > 0, got " + fmtNum(v));
+  if (!(v > 0.0)) n.fail("must be > 0, got " + format::general(v));
   return v;
 }
 

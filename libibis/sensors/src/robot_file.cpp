@@ -1,4 +1,5 @@
 #include "ibis/sensors/robot_file.h"
+#include "ibis/core/format.h"
 
 #include <cmath>
 #include <map>
@@ -15,25 +16,19 @@ constexpr double kInf = Node::kInf;
 constexpr double kMaxRateHz = 1000.0;
 constexpr double kEnvelopeMarginM = 0.5;
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 // Required number in the open interval (lo, hi) (the Node helpers are closed intervals).
 double requireOpen(const Node& n, const std::string& key, double lo, double hi) {
   const Node c = n.at(key);
   const double v = c.asDouble();
-  if (!(v > lo && v < hi)) c.fail("must be in (" + fmt(lo) + ", " + fmt(hi) + "), got " + fmt(v));
+  if (!(v > lo && v < hi)) c.fail("must be in (" + format::general(lo) + ", " + format::general(hi) + "), got " + format::general(v));
   return v;
 }
 
 double requirePositive(const Node& n, const std::string& key, double hi = kInf) {
   const Node c = n.at(key);
   const double v = c.asDouble();
-  if (!(v > 0.0)) c.fail("must be > 0, got " + fmt(v));
-  if (v > hi) c.fail("must be <= " + fmt(hi) + ", got " + fmt(v));
+  if (!(v > 0.0)) c.fail("must be > 0, got " + format::general(v));
+  if (v > hi) c.fail("must be <= " + format::general(hi) + ", got " + format::general(v));
   return v;
 }
 
@@ -87,7 +82,7 @@ MountPose parseMount(const Node& m, const robot::PlatformParams& body) {
 std::pair<double, double> parseRanges(const Node& n, double max_hi_m) {
   const double hi = requirePositive(n, "range_max_m", max_hi_m);
   const double lo = n.requireDouble("range_min_m", 0.0);
-  if (!(lo < hi)) n.at("range_min_m").fail("must be < range_max_m (" + fmt(hi) + "), got " + fmt(lo));
+  if (!(lo < hi)) n.at("range_min_m").fail("must be < range_max_m (" + format::general(hi) + "), got " + format::general(lo));
   return {lo, hi};
 }
 
@@ -101,7 +96,7 @@ robot::PlatformParams parsePlatform(const Node& n) {
   p.height_m = requirePositive(n, "height_m", 20.0);
   p.track_m = requirePositive(n, "track_m");
   if (p.track_m > p.width_m)
-    n.at("track_m").fail("must be <= width_m (" + fmt(p.width_m) + "), got " + fmt(p.track_m));
+    n.at("track_m").fail("must be <= width_m (" + format::general(p.width_m) + "), got " + format::general(p.track_m));
   p.wheel_speed_max_mps = requirePositive(n, "wheel_speed_max_mps", 50.0);
   p.wheel_accel_max_mps2 = requirePositive(n, "wheel_accel_max_mps2");
   p.wheel_lag_tau_s = n.requireDouble("wheel_lag_tau_s", 0.0, 60.0);
@@ -119,7 +114,7 @@ ScannerSpec parseScanner(const Node& n, const robot::PlatformParams& body) {
   s.beams = static_cast<int>(n.getInt("beams", 0, 2, 100000));
   const Node fov = n.at("fov_deg");
   const double fov_deg = fov.asDouble();
-  if (!(fov_deg > 0.0 && fov_deg <= 360.0)) fov.fail("must be in (0, 360], got " + fmt(fov_deg));
+  if (!(fov_deg > 0.0 && fov_deg <= 360.0)) fov.fail("must be in (0, 360], got " + format::general(fov_deg));
   s.fov_rad = deg2rad(fov_deg);
   std::tie(s.range_min_m, s.range_max_m) = parseRanges(n, 10000.0);
   s.noise_std_m = requireNoise(n, "noise_std_m");

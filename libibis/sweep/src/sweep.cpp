@@ -1,6 +1,5 @@
 #include "ibis/sweep/sweep.h"
 
-#include <boost/math/distributions/students_t.hpp>
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -16,7 +15,10 @@
 #include <map>
 #include <sstream>
 
+#include "ibis/core/format.h"
+#include "ibis/core/stats.h"
 #include "ibis/faults/fault_spec.h"
+#include "ibis/io/csv.h"
 #include "ibis/io/yaml.h"
 #include "ibis/experiment/runner.h"
 
@@ -272,12 +274,8 @@ const std::vector<std::string>& resultColumns() {
   return cols;
 }
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return std::isnan(v) ? "" : "inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+/// A results.csv cell: 9 significant digits, empty for NaN (no value), "inf" for a missed goal.
+std::string num(double v) { return std::isnan(v) ? "" : format::general(v, 9); }
 
 std::string resultRow(const SweepSpec& spec, const Episode& e, const experiment::RunResult& r) {
   std::ostringstream os;
@@ -299,28 +297,20 @@ std::string header() {
   return h;
 }
 
-/// Number of complete rows already in results.csv (truncating a torn last line).
+/// Number of complete rows already in results.csv; a torn last row (an interrupted write) is cut off.
 std::size_t completedRows(const std::string& file) {
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if (!in) return 0;
-  std::string line;
-  if (!std::getline(in, line)) return 0;
-  if (line != header())
+  io::CsvReader reader(in);
+  std::vector<std::string> fields;
+  if (!reader.next(fields) || !reader.complete()) return 0;
+  if (fields != resultColumns())
     throw ConfigError(Where{file, 1, ""}, "results.csv has other columns than this version of ibis writes; use another --out");
   std::size_t rows = 0;
-  std::streamoff good_end = in.tellg();
-  const std::size_t commas = resultColumns().size() - 1;
-  while (std::getline(in, line)) {
-    if (in.eof()) break;  // no newline: torn write
-    std::size_t c = 0;
-    bool quoted = false;
-    for (char ch : line) {
-      if (ch == '"') quoted = !quoted;
-      if (ch == ',' && !quoted) ++c;
-    }
-    if (c != commas) break;
+  std::streamoff good_end = reader.endOfLastComplete();
+  while (reader.next(fields) && reader.complete() && fields.size() == resultColumns().size()) {
     ++rows;
-    good_end = in.tellg();
+    good_end = reader.endOfLastComplete();
   }
   in.close();
   std::filesystem::resize_file(file, static_cast<std::uintmax_t>(good_end));
@@ -457,51 +447,11 @@ SweepReport runSweep(const SweepSpec& spec, const SweepOptions& opt) {
 
 // ------------------------------------------------------------------------------ aggregation
 
-namespace {
-
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
-struct MeanCi {
-  long n{0};
-  double sum{0.0}, sum_sq{0.0};
-  void add(double v) {
-    ++n;
-    sum += v;
-    sum_sq += v * v;
-  }
-  [[nodiscard]] double mean() const { return n ? sum / n : std::nan(""); }
-  /// Half width of the 95 % confidence interval of the mean (Student t).
-  [[nodiscard]] double ci95() const {
-    if (n < 2) return std::nan("");
-    const double var = std::max(0.0, (sum_sq - sum * sum / n) / (n - 1));
-    const boost::math::students_t t(static_cast<double>(n - 1));
-    return boost::math::quantile(boost::math::complement(t, 0.025)) * std::sqrt(var / n);
-  }
-};
-
-}  // namespace
-
 std::string aggregateResults(const std::string& results_csv, const std::string& summary_csv) {
   std::ifstream in(results_csv);
   std::string line;
   if (!std::getline(in, line)) return "";
-  const auto cols = splitCsv(line);
+  const auto cols = io::splitCsvRecord(line);
   auto col = [&cols](const std::string& name) {
     return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
   };
@@ -511,18 +461,18 @@ std::string aggregateResults(const std::string& results_csv, const std::string& 
   // factor -> level -> (episodes, reached, collisions, metric accumulators); levels keep first-seen order
   struct Level {
     long episodes{0}, reached{0}, collisions{0};
-    std::vector<MeanCi> m;
+    std::vector<stats::MeanCi> m;
   };
   std::map<std::string, std::vector<std::pair<std::string, Level>>> table;
   while (std::getline(in, line)) {
-    const auto f = splitCsv(line);
+    const auto f = io::splitCsvRecord(line);
     if (f.size() != cols.size()) continue;
     for (const auto& factor : factors) {
       auto& levels = table[factor];
       const std::string& value = f[col(factor)];
       auto it = std::find_if(levels.begin(), levels.end(), [&](const auto& l) { return l.first == value; });
       if (it == levels.end()) {
-        levels.push_back({value, Level{0, 0, 0, std::vector<MeanCi>(metrics.size())}});
+        levels.push_back({value, Level{0, 0, 0, std::vector<stats::MeanCi>(metrics.size())}});
         it = levels.end() - 1;
       }
       Level& L = it->second;
@@ -556,7 +506,7 @@ std::string aggregateResults(const std::string& results_csv, const std::string& 
           << ',' << num(static_cast<double>(L.collisions) / L.episodes);
       for (const auto& acc : L.m) {
         const double ci = acc.ci95();
-        if (acc.n == 0)
+        if (acc.n() == 0)
           md << " inf";  // no finite value: s and T of runs that all missed the goal
         else
           md << ' ' << std::setprecision(3) << acc.mean();

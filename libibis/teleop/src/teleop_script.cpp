@@ -1,5 +1,7 @@
 #include "ibis/teleop/teleop_script.h"
 
+#include "ibis/io/files.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -30,13 +32,7 @@ double parseNumber(const std::string& field, const Where& w) {
 
 }  // namespace
 
-TeleopScript TeleopScript::loadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(Where{path, 0, ""}, "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseString(ss.str(), path);
-}
+TeleopScript TeleopScript::loadFile(const std::string& path) { return parseString(io::readTextFile(path), path); }
 
 TeleopScript TeleopScript::parseString(const std::string& text, const std::string& name) {
   static const char* kColumns[3] = {"t_s", "left_mps", "right_mps"};

@@ -28,18 +28,13 @@
 
 #include "geom2d.h"
 #include "ibis/io/yaml.h"
+#include "ibis/core/format.h"
 #include "ibis/world/world.h"
 
 namespace ibis::world {
 namespace {
 
 constexpr double kStartMarginM = 0.43;  // half the IBIS body width (0.85 m), rounded up
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
 
 double requirePositive(const io::Node& n, const std::string& key) {
   (void)n.at(key);  // required
@@ -117,7 +112,7 @@ void readObstacle(const io::Node& o, std::size_t index, World& w, std::map<std::
   if (type == "overhang") {
     b.z_min_m = o.requireDouble("z_min_m");
     if (!(b.z_min_m > 0.0))
-      o.at("z_min_m").fail("an overhang must float: z_min_m must be > 0, got " + fmt(b.z_min_m) +
+      o.at("z_min_m").fail("an overhang must float: z_min_m must be > 0, got " + format::general(b.z_min_m) +
                            " (use type: box for an obstacle standing on the ground)");
   } else {
     b.z_min_m = o.getDouble("z_min_m", 0.0, 0.0);
@@ -142,9 +137,9 @@ World loadWorld(const std::string& path) {
   w.bounds.y_min_m = bn.requireDouble("y_min_m");
   w.bounds.y_max_m = bn.requireDouble("y_max_m");
   if (!(w.bounds.x_max_m > w.bounds.x_min_m))
-    bn.at("x_max_m").fail("must be > x_min_m (" + fmt(w.bounds.x_min_m) + "), got " + fmt(w.bounds.x_max_m));
+    bn.at("x_max_m").fail("must be > x_min_m (" + format::general(w.bounds.x_min_m) + "), got " + format::general(w.bounds.x_max_m));
   if (!(w.bounds.y_max_m > w.bounds.y_min_m))
-    bn.at("y_max_m").fail("must be > y_min_m (" + fmt(w.bounds.y_min_m) + "), got " + fmt(w.bounds.y_max_m));
+    bn.at("y_max_m").fail("must be > y_min_m (" + format::general(w.bounds.y_min_m) + "), got " + format::general(w.bounds.y_max_m));
 
   w.ground_z_m = root.getDouble("ground_z_m", 0.0);
 
@@ -172,14 +167,14 @@ World loadWorld(const std::string& path) {
 
   const Vec2 start = w.start.position();
   if (!w.bounds.contains(start))
-    sn.fail("start (" + fmt(start.x()) + ", " + fmt(start.y()) + ") is outside the bounds");
+    sn.fail("start (" + format::general(start.x()) + ", " + format::general(start.y()) + ") is outside the bounds");
   if (!w.bounds.contains(w.goal_m))
-    gn.fail("goal (" + fmt(w.goal_m.x()) + ", " + fmt(w.goal_m.y()) + ") is outside the bounds");
+    gn.fail("goal (" + format::general(w.goal_m.x()) + ", " + format::general(w.goal_m.y()) + ") is outside the bounds");
   if (const std::string* o = obstacleAt(w, start, kStartMarginM))
-    sn.fail("start (" + fmt(start.x()) + ", " + fmt(start.y()) + ") is inside or within " + fmt(kStartMarginM) +
+    sn.fail("start (" + format::general(start.x()) + ", " + format::general(start.y()) + ") is inside or within " + format::general(kStartMarginM) +
             " m of obstacle '" + *o + "'");
   if (const std::string* o = obstacleAt(w, w.goal_m, 0.0))
-    gn.fail("goal (" + fmt(w.goal_m.x()) + ", " + fmt(w.goal_m.y()) + ") is inside obstacle '" + *o + "'");
+    gn.fail("goal (" + format::general(w.goal_m.x()) + ", " + format::general(w.goal_m.y()) + ") is inside obstacle '" + *o + "'");
   return w;
 }
 
