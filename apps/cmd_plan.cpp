@@ -49,7 +49,7 @@ void addPlanCommand(CLI::App& app, Commands& commands) {
       rq.start = w.start.position();
       rq.goal = w.goal_m;
       rq.radius_m = planning::footprintRadius(robot.platform.footprint()) + a->margin_m;
-      rq.robot_height_m = robot.platform.height_m;
+      rq.robot_height_m = robot.platform.body.height_m;
       rq.planners = a->planners.empty() ? planning::omplPlannerNames() : a->planners;
       rq.options.time_s = a->time_s;
       rq.options.iterations = a->iterations;

@@ -39,8 +39,6 @@ speed:
   avoid_speed_share: 0.59999999999999998
   proximity_slowdown_m: 8
   proximity_speed_min: 0.55118185110222351
-  footprint_half_length_m: 0.65000000000000002
-  footprint_half_width_m: 0.42499999999999999
 vfh:
   sector_width_deg: 5
   span_deg: 90

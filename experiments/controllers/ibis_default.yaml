@@ -23,8 +23,6 @@ speed:                              # sub-behaviour 2: common speed V(e, d)
   # and remembered holes/overhangs; live rangefinder echoes already slow the robot through f_4)
   proximity_slowdown_m: 4
   proximity_speed_min: 0.3
-  footprint_half_length_m: 0.65     # 1.3 m / 2
-  footprint_half_width_m: 0.425     # 0.85 m / 2
 
 vfh:                                # sub-behaviour 3: modified VFH+ on the 101 beams
   sector_width_deg: 5

@@ -153,7 +153,7 @@ MrptRunResult runMrptReactive(const world::World& world, const sensors::RobotDes
   state.ResumeTiming();
 
   MrptRunResult r;
-  const world::Footprint fp = robot.platform.footprint();
+  const Footprint fp = robot.platform.footprint();
   bool in_contact = false;
   const long max_steps = std::lround(kTmax_s / kStep_s);
   for (long k = 0; k < max_steps; ++k) {

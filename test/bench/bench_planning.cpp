@@ -26,7 +26,7 @@ const world::World& paperWorld() {
   return w;
 }
 
-double radius() { return planning::footprintRadius(world::Footprint{}); }
+double radius() { return planning::footprintRadius(Footprint{}); }
 
 void BM_ExactOptimum_Paper(benchmark::State& state) {
   const world::World& w = paperWorld();
@@ -80,7 +80,7 @@ BENCHMARK(BM_ExactOptimum_Random)->Unit(benchmark::kMicrosecond);
 
 void BM_TimeToGap(benchmark::State& state, const std::string& planner) {
   const world::World& w = paperWorld();
-  const planning::InflatedObstacles obs(w, radius(), world::Footprint{}.height_m);
+  const planning::InflatedObstacles obs(w, radius(), Footprint{}.height_m);
   const auto opt = planning::exactShortestPath(obs, w.start.position(), w.goal_m);
   if (!opt) {
     state.SkipWithError("no optimum");

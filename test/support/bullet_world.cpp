@@ -54,7 +54,7 @@ struct BulletWorld::Impl {
     objects.push_back(std::move(o));
   }
 
-  void placeProbe(const Pose2& X_WB, const world::Footprint& fp) const {
+  void placeProbe(const Pose2& X_WB, const Footprint& fp) const {
     const btVector3 half(0.5 * fp.length_m, 0.5 * fp.width_m, 0.5 * fp.height_m);
     if (!probe_shape || !(probe_shape->getHalfExtentsWithMargin() == half)) {
       probe_shape = std::make_unique<btBoxShape>(half);
@@ -94,7 +94,7 @@ double BulletWorld::cast(const Ray3& ray, double max_range_m) const {
   return cb.hasHit() ? cb.m_closestHitFraction * max_range_m : max_range_m;
 }
 
-bool BulletWorld::inContact(const Pose2& X_WB, const world::Footprint& fp) const {
+bool BulletWorld::inContact(const Pose2& X_WB, const Footprint& fp) const {
   impl_->placeProbe(X_WB, fp);
   AnyContact cb;
   impl_->world.contactTest(&impl_->probe, cb);

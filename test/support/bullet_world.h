@@ -30,7 +30,7 @@ class BulletWorld {
   [[nodiscard]] double cast(const Ray3& ray, double max_range_m) const;
   /// True when the footprint box (height [0, fp.height_m] above ground) at X_WB touches or
   /// penetrates any obstacle (contactTest, distance <= 0).
-  [[nodiscard]] bool inContact(const Pose2& X_WB, const world::Footprint& fp) const;
+  [[nodiscard]] bool inContact(const Pose2& X_WB, const Footprint& fp) const;
 
  private:
   struct Impl;

@@ -13,15 +13,15 @@ namespace {
 constexpr std::size_t kMemoryCapacity = 256;
 }
 
-IbisController::IbisController(const ControllerParams& params, const SensorSuiteSpec& robot_build, double track_m)
+IbisController::IbisController(const ControllerParams& params, const SensorSuiteSpec& robot_build)
     : params_(params),
       build_(robot_build),
-      track_eff_m_(params.track_eff_factor * track_m),
+      track_eff_m_(params.track_eff_factor * robot_build.body.track_m),
       vfh_(params.vfh, robot_build.scanner),
       braitenberg_(params.braitenberg, robot_build.rangefinders),
       tank_(params.water_tank),
       detector_(params.detection, robot_build) {
-  IBIS_CHECK(track_m > 0.0, "track must be > 0");
+  IBIS_CHECK(robot_build.body.track_m > 0.0, "track must be > 0");
   IBIS_CHECK(robot_build.rangefinders.size() <= 64, "at most 64 rangefinders (HealthSummary bits)");
   health_.rangefinder_failed.assign(robot_build.rangefinders.size(), false);
   excluded_.assign(robot_build.rangefinders.size(), false);
@@ -226,7 +226,7 @@ ControllerOutput IbisController::step(const ControllerInput& in) {
   // Proximity from the scanner and the remembered holes/overhangs: the live rangefinder echoes
   // already slow the robot through sub-behaviour 4's own factor f_4 (counting them twice made the
   // rangefinder-only robot, scanner failed, crawl and turn into obstacles at a tight radius).
-  const double c_near = nearestClearance(points_.data(), n_vfh, sp.footprint_half_length_m, sp.footprint_half_width_m);
+  const double c_near = nearestClearance(points_.data(), n_vfh, build_.body.halfLength_m(), build_.body.halfWidth_m());
   const double V = speedLaw(e, d_obs, c_near, v_cap, sp);
   out.nearest_obstacle_m = d_obs;
   out.speed_law_mps = V;
@@ -242,9 +242,9 @@ ControllerOutput IbisController::step(const ControllerInput& in) {
     // echo): the goal bearing then names the wrong side to follow it on. Use the nearest hazard's side.
     double best = std::numeric_limits<double>::infinity();
     for (const Vec2& p : points_) {
-      if (p.x() < -sp.footprint_half_length_m) continue;
-      const double c = std::hypot(std::max(0.0, std::fabs(p.x()) - sp.footprint_half_length_m),
-                                  std::max(0.0, std::fabs(p.y()) - sp.footprint_half_width_m));
+      if (p.x() < -build_.body.halfLength_m()) continue;
+      const double c = std::hypot(std::max(0.0, std::fabs(p.x()) - build_.body.halfLength_m()),
+                                  std::max(0.0, std::fabs(p.y()) - build_.body.halfWidth_m()));
       if (c < best) {
         best = c;
         s.obstacle_side = p.y() >= 0.0 ? 1 : -1;

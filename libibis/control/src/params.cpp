@@ -44,8 +44,7 @@ void parseHeading(const io::Node& n, HeadingParams& p) {
 
 void parseSpeed(const io::Node& n, SpeedParams& p) {
   n.allowKeys({"goal_slowdown_distance_m", "obstacle_stop_distance_m", "obstacle_slowdown_distance_m",
-               "corridor_half_width_m", "avoid_speed_share", "proximity_slowdown_m", "proximity_speed_min",
-               "footprint_half_length_m", "footprint_half_width_m"});
+               "corridor_half_width_m", "avoid_speed_share", "proximity_slowdown_m", "proximity_speed_min"});
   p.goal_slowdown_distance_m = positive(n, "goal_slowdown_distance_m", p.goal_slowdown_distance_m, 100.0);
   p.obstacle_stop_distance_m = n.getDouble("obstacle_stop_distance_m", p.obstacle_stop_distance_m, 0.0, 100.0);
   p.obstacle_slowdown_distance_m =
@@ -57,8 +56,6 @@ void parseSpeed(const io::Node& n, SpeedParams& p) {
   p.avoid_speed_share = n.getDouble("avoid_speed_share", p.avoid_speed_share, 0.0, 1.0);
   p.proximity_slowdown_m = positive(n, "proximity_slowdown_m", p.proximity_slowdown_m, 100.0);
   p.proximity_speed_min = n.getDouble("proximity_speed_min", p.proximity_speed_min, 0.0, 1.0);
-  p.footprint_half_length_m = positive(n, "footprint_half_length_m", p.footprint_half_length_m, 10.0);
-  p.footprint_half_width_m = positive(n, "footprint_half_width_m", p.footprint_half_width_m, 10.0);
 }
 
 void parseVfh(const io::Node& n, VfhParams& p) {
@@ -263,9 +260,7 @@ std::string toYaml(const ControllerParams& p) {
      << "  corridor_half_width_m: " << format::exact(s.corridor_half_width_m) << "\n"
      << "  avoid_speed_share: " << format::exact(s.avoid_speed_share) << "\n"
      << "  proximity_slowdown_m: " << format::exact(s.proximity_slowdown_m) << "\n"
-     << "  proximity_speed_min: " << format::exact(s.proximity_speed_min) << "\n"
-     << "  footprint_half_length_m: " << format::exact(s.footprint_half_length_m) << "\n"
-     << "  footprint_half_width_m: " << format::exact(s.footprint_half_width_m) << "\n";
+     << "  proximity_speed_min: " << format::exact(s.proximity_speed_min) << "\n";
   const VfhParams& v = p.vfh;
   os << "vfh:\n"
      << "  sector_width_deg: " << deg(v.sector_width_rad) << "\n"

@@ -44,7 +44,7 @@ std::string cell(double v, int prec) {
 std::vector<RunComparison> compareControllers(const ExperimentSpec& spec, const CompareOptions& options) {
   std::vector<BaselineSpec> baselines;
   for (const auto& c : options.controllers) baselines.push_back(baselineFor(c, spec, options.plan_iterations));
-  const world::Footprint fp = spec.robot.platform.footprint();
+  const Footprint fp = spec.robot.platform.footprint();
   const auto optimum = planning::exactShortestPath(spec.world, spec.start.position(), spec.goal_m,
                                                    planning::footprintRadius(fp) + spec.baseline.margin_m, fp.height_m);
   std::vector<RunComparison> out;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "ibis/core/sensor_registry.h"
 #include "ibis/sim/simulation.h"
 
 namespace ibis::experiment {
@@ -26,12 +27,94 @@ struct Stat {
   }
   [[nodiscard]] double mean() const { return n ? sum / n : 0.0; }
   [[nodiscard]] double rms() const { return n ? std::sqrt(sum_sq / n) : 0.0; }
+  [[nodiscard]] double minOr0() const { return n ? min : 0.0; }
+  [[nodiscard]] double maxOr0() const { return n ? max : 0.0; }
 };
 
-struct RangeStats {
-  long samples{0}, echoes{0};
-  Stat range;
+/// What one sensor saw during the drive: its fresh samples, a count of events (echoes, presence,
+/// contacts) and up to two running statistics, whose meaning depends on the sensor's kind.
+struct Collector {
+  long samples{0}, events{0};
+  Stat a, b;
 };
+
+double fraction(long part, long whole) { return whole ? static_cast<double>(part) / whole : 0.0; }
+
+/// Adds this frame's fresh sample of sensor `s` to `c`.
+void observe(const SensorInfo& s, const SensorFrame& f, const robot::PlatformState& truth, const world::World& world,
+             const SensorSuiteSpec& spec, Collector& c) {
+  const auto k = static_cast<std::size_t>(s.id.index);
+  switch (s.id.kind) {
+    case SensorKind::Scanner: {
+      if (!f.scan.fresh) return;
+      int valid = 0;
+      double mn = spec.scanner.range_max_m;
+      for (std::size_t i = 0; i < f.scan.range_m.size(); ++i)
+        if (f.scan.valid[i]) ++valid, mn = std::min(mn, f.scan.range_m[i]);
+      c.a.add(static_cast<double>(valid) / std::max<std::size_t>(1, f.scan.range_m.size()));
+      c.b.add(mn);
+      break;
+    }
+    case SensorKind::Rangefinder:
+      if (!f.ranges[k].fresh) return;
+      if (f.ranges[k].echo) ++c.events, c.a.add(f.ranges[k].range_m);
+      break;
+    case SensorKind::Radar:
+      if (!f.radars[k].fresh) return;
+      c.events += f.radars[k].presence ? 1 : 0;
+      break;
+    case SensorKind::Bumper:
+      if (!f.bumpers[k].fresh) return;
+      c.events += f.bumpers[k].contact ? 1 : 0;
+      break;
+    case SensorKind::Gps: {
+      if (!f.gps.fresh) return;
+      const Vec3 enu = sensors::geodeticToEnu(world.origin, f.gps.latitude_deg, f.gps.longitude_deg, f.gps.altitude_m);
+      c.a.add((enu.head<2>() - truth.X_WB.transformPoint(Vec2(spec.gps.antenna.x_m, spec.gps.antenna.y_m))).norm());
+      break;
+    }
+    case SensorKind::Compass:
+      if (!f.compass.fresh) return;
+      c.a.add(rad2deg(wrapAngle(f.compass.yaw_rad - truth.X_WB.yaw_rad)));
+      break;
+    case SensorKind::Inclinometer:
+      if (!f.inclinometer.fresh) return;
+      c.a.add(rad2deg(std::hypot(f.inclinometer.roll_rad, f.inclinometer.pitch_rad)));
+      break;
+    case SensorKind::Imu:
+      if (!f.imu.fresh) return;
+      c.a.add(rad2deg(f.imu.gyro_z_radps - truth.omega_radps));
+      break;
+    case SensorKind::Odometry:
+      if (!f.odometry.fresh) return;
+      break;
+  }
+  ++c.samples;
+}
+
+/// The kind-specific statistics of a collector, in a fixed order.
+std::vector<std::pair<std::string, double>> statistics(SensorKind kind, const Collector& c, const Pose2& odometry_W,
+                                                       const Pose2& final_pose) {
+  switch (kind) {
+    case SensorKind::Scanner:
+      return {{"valid_beam_fraction", c.a.mean()}, {"min_range_m", c.b.minOr0()}, {"mean_min_range_m", c.b.mean()}};
+    case SensorKind::Rangefinder:
+      return {{"echo_fraction", fraction(c.events, c.samples)},
+              {"min_m", c.a.minOr0()},
+              {"mean_m", c.a.mean()},
+              {"max_m", c.a.maxOr0()}};
+    case SensorKind::Radar: return {{"presence_fraction", fraction(c.events, c.samples)}};
+    case SensorKind::Bumper: return {{"contact_samples", static_cast<double>(c.events)}};
+    case SensorKind::Gps: return {{"horizontal_error_rms_m", c.a.rms()}, {"horizontal_error_max_m", c.a.maxOr0()}};
+    case SensorKind::Compass: return {{"error_rms_deg", c.a.rms()}};
+    case SensorKind::Inclinometer: return {{"tilt_mean_deg", c.a.mean()}};
+    case SensorKind::Imu: return {{"gyro_error_mean_degps", c.a.mean()}, {"gyro_error_rms_degps", c.a.rms()}};
+    case SensorKind::Odometry:
+      return {{"final_position_error_m", std::hypot(odometry_W.x_m - final_pose.x_m, odometry_W.y_m - final_pose.y_m)},
+              {"final_heading_error_deg", rad2deg(wrapAngle(odometry_W.yaw_rad - final_pose.yaw_rad))}};
+  }
+  return {};
+}
 
 }  // namespace
 
@@ -40,86 +123,22 @@ DriveSummary runDrive(const world::World& world, const sensors::RobotDescription
   const Rng run_rng = Rng(seed).child("run/0");
   sim::Simulation sim(world, robot, world.start, run_rng);
   const SensorSuiteSpec& spec = robot.sensors;
-
-  long scan_samples = 0;
-  Stat scan_valid_fraction, scan_min_range;
-  std::vector<RangeStats> rf(spec.rangefinders.size());
-  std::vector<long> radar_samples(spec.radars.size()), radar_presence(spec.radars.size());
-  std::vector<long> bumper_samples(spec.bumpers.size()), bumper_contacts(spec.bumpers.size());
-  long gps_samples = 0;
-  Stat gps_error;
-  long compass_samples = 0;
-  Stat compass_error;
-  long incl_samples = 0;
-  Stat incl_abs;
-  long imu_samples = 0;
-  Stat gyro_error;
-  long odo_samples = 0;
-
-  double distance_m = 0.0;
-  double min_clearance = std::numeric_limits<double>::infinity();
-  auto accumulate = [&](const SensorFrame& f, const robot::PlatformState& truth) {
-    if (f.scan.fresh) {
-      ++scan_samples;
-      int valid = 0;
-      double mn = spec.scanner.range_max_m;
-      for (std::size_t i = 0; i < f.scan.range_m.size(); ++i) {
-        if (f.scan.valid[i]) {
-          ++valid;
-          mn = std::min(mn, f.scan.range_m[i]);
-        }
-      }
-      scan_valid_fraction.add(static_cast<double>(valid) / std::max<std::size_t>(1, f.scan.range_m.size()));
-      scan_min_range.add(mn);
-    }
-    for (std::size_t k = 0; k < rf.size(); ++k) {
-      const RangeReading& r = f.ranges[k];
-      if (!r.fresh) continue;
-      ++rf[k].samples;
-      if (r.echo) {
-        ++rf[k].echoes;
-        rf[k].range.add(r.range_m);
-      }
-    }
-    for (std::size_t k = 0; k < radar_samples.size(); ++k) {
-      if (!f.radars[k].fresh) continue;
-      ++radar_samples[k];
-      radar_presence[k] += f.radars[k].presence ? 1 : 0;
-    }
-    for (std::size_t k = 0; k < bumper_samples.size(); ++k) {
-      if (!f.bumpers[k].fresh) continue;
-      ++bumper_samples[k];
-      bumper_contacts[k] += f.bumpers[k].contact ? 1 : 0;
-    }
-    if (f.gps.fresh) {
-      ++gps_samples;
-      const Vec3 enu = sensors::geodeticToEnu(world.origin, f.gps.latitude_deg, f.gps.longitude_deg, f.gps.altitude_m);
-      const Vec2 antenna_W = truth.X_WB.transformPoint(Vec2(spec.gps.antenna.x_m, spec.gps.antenna.y_m));
-      gps_error.add((enu.head<2>() - antenna_W).norm());
-    }
-    if (f.compass.fresh) {
-      ++compass_samples;
-      compass_error.add(rad2deg(wrapAngle(f.compass.yaw_rad - truth.X_WB.yaw_rad)));
-    }
-    if (f.inclinometer.fresh) {
-      ++incl_samples;
-      incl_abs.add(rad2deg(std::hypot(f.inclinometer.roll_rad, f.inclinometer.pitch_rad)));
-    }
-    if (f.imu.fresh) {
-      ++imu_samples;
-      gyro_error.add(rad2deg(f.imu.gyro_z_radps - truth.omega_radps));
-    }
-    if (f.odometry.fresh) ++odo_samples;
+  const SensorRegistry registry(spec);
+  std::vector<Collector> seen(registry.all().size());
+  auto accumulate = [&] {
+    for (std::size_t i = 0; i < seen.size(); ++i)
+      observe(registry.all()[i], sim.sensors(), sim.truth(), world, spec, seen[i]);
   };
 
-  accumulate(sim.sensors(), sim.truth());
-  min_clearance = std::min(min_clearance, sim.clearance_m());
+  double distance_m = 0.0;
+  double min_clearance = sim.clearance_m();
+  accumulate();
   const long steps = std::lround(duration_s / dt_s);
   for (long k = 0; k < steps; ++k) {
     const Pose2 before = sim.truth().X_WB;
     sim.step(command(sim.time_s()), dt_s);
     distance_m += std::hypot(sim.truth().X_WB.x_m - before.x_m, sim.truth().X_WB.y_m - before.y_m);
-    accumulate(sim.sensors(), sim.truth());
+    accumulate();
     min_clearance = std::min(min_clearance, sim.clearance_m());
   }
 
@@ -130,41 +149,12 @@ DriveSummary runDrive(const world::World& world, const sensors::RobotDescription
   out.final_pose = sim.truth().X_WB;
   out.collisions = sim.collisions();
   out.min_clearance_m = min_clearance;
-
-  out.sensors.push_back({spec.scanner.name, "scanner", spec.scanner.rate_hz, scan_samples,
-                         {{"valid_beam_fraction", scan_valid_fraction.mean()},
-                          {"min_range_m", scan_min_range.n ? scan_min_range.min : 0.0},
-                          {"mean_min_range_m", scan_min_range.mean()}}});
-  for (std::size_t k = 0; k < rf.size(); ++k) {
-    const RangeStats& s = rf[k];
-    out.sensors.push_back({spec.rangefinders[k].name, "rangefinder", spec.rangefinders[k].rate_hz, s.samples,
-                           {{"echo_fraction", s.samples ? static_cast<double>(s.echoes) / s.samples : 0.0},
-                            {"min_m", s.range.n ? s.range.min : 0.0},
-                            {"mean_m", s.range.mean()},
-                            {"max_m", s.range.n ? s.range.max : 0.0}}});
+  const Pose2 odometry_W = world.start * sim.sensors().odometry.X_OB;  // O is the start pose
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    const SensorInfo& s = registry.all()[i];
+    out.sensors.push_back({s.name, toString(s.id.kind), s.rate_hz, seen[i].samples,
+                           statistics(s.id.kind, seen[i], odometry_W, out.final_pose)});
   }
-  for (std::size_t k = 0; k < radar_samples.size(); ++k) {
-    out.sensors.push_back(
-        {spec.radars[k].name, "radar", spec.radars[k].rate_hz, radar_samples[k],
-         {{"presence_fraction", radar_samples[k] ? static_cast<double>(radar_presence[k]) / radar_samples[k] : 0.0}}});
-  }
-  for (std::size_t k = 0; k < bumper_samples.size(); ++k) {
-    out.sensors.push_back({spec.bumpers[k].name, "bumper", 0.0, bumper_samples[k],
-                           {{"contact_samples", static_cast<double>(bumper_contacts[k])}}});
-  }
-  out.sensors.push_back({spec.gps.name, "gps", spec.gps.rate_hz, gps_samples,
-                         {{"horizontal_error_rms_m", gps_error.rms()}, {"horizontal_error_max_m", gps_error.n ? gps_error.max : 0.0}}});
-  out.sensors.push_back({spec.compass.name, "compass", spec.compass.rate_hz, compass_samples,
-                         {{"error_rms_deg", compass_error.rms()}}});
-  out.sensors.push_back({spec.inclinometer.name, "inclinometer", spec.inclinometer.rate_hz, incl_samples,
-                         {{"tilt_mean_deg", incl_abs.mean()}}});
-  out.sensors.push_back({spec.imu.name, "imu", spec.imu.rate_hz, imu_samples,
-                         {{"gyro_error_mean_degps", gyro_error.mean()}, {"gyro_error_rms_degps", gyro_error.rms()}}});
-  const Pose2& odo = sim.sensors().odometry.X_OB;
-  const Pose2 odo_W = world.start * odo;  // O is the start pose
-  out.sensors.push_back({spec.odometry.name, "odometry", spec.odometry.rate_hz, odo_samples,
-                         {{"final_position_error_m", std::hypot(odo_W.x_m - out.final_pose.x_m, odo_W.y_m - out.final_pose.y_m)},
-                          {"final_heading_error_deg", rad2deg(wrapAngle(odo_W.yaw_rad - out.final_pose.yaw_rad))}}});
   return out;
 }
 

@@ -55,7 +55,7 @@ ExperimentSpec loadExperiment(const std::string& path) {
     st->allowKeys({"x_m", "y_m", "yaw_deg"});
     s.start = Pose2{st->requireDouble("x_m"), st->requireDouble("y_m"), st->getAngleDeg("yaw_deg", 0.0, -360, 360)};
     if (!s.world.bounds.contains(s.start.position())) st->fail("start lies outside the world bounds");
-    if (world::pointInsideObstacle(s.world, s.start.position(), 0.5 * s.robot.platform.width_m))
+    if (world::pointInsideObstacle(s.world, s.start.position(), 0.5 * s.robot.platform.body.width_m))
       st->fail("start lies inside (or within half a robot width of) an obstacle");
   }
   s.goal_m = s.world.goal_m;

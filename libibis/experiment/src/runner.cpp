@@ -106,7 +106,7 @@ const control::ControllerOutput& baselineOutput(const mrpt::nav::CAbstractNaviga
 /// The path a path-tracking baseline drives: the exact shortest path or an OMPL plan with full
 /// knowledge of the world, for the footprint's enclosing disc plus the margin.
 std::vector<Vec2> plannedPath(const ExperimentSpec& spec, RunResult& result) {
-  const world::Footprint fp = spec.robot.platform.footprint();
+  const Footprint fp = spec.robot.platform.footprint();
   const double radius_m = planning::footprintRadius(fp) + spec.baseline.margin_m;
   const planning::InflatedObstacles obstacles(spec.world, radius_m, fp.height_m);
   std::vector<Vec2> path;
@@ -179,7 +179,7 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
   localisation::LocalisationMetrics loc_metrics;
   double first_gps_fault_s = std::numeric_limits<double>::infinity();
   for (const auto& f : run.faults)
-    if (f.kind == faults::SensorKind::Gps) first_gps_fault_s = std::min(first_gps_fault_s, f.onset_s);
+    if (f.id.kind == SensorKind::Gps) first_gps_fault_s = std::min(first_gps_fault_s, f.onset_s);
 
   navigation::SimulatedClock clock(0.0);
   SimRobotInterface robot(sim, delivered, localiser, *op, spec.goal_m);
@@ -189,14 +189,13 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
   std::unique_ptr<mrpt::nav::CAbstractNavigator> nav_owner;
   navigation::IbisNavigator* ibis_nav = nullptr;
   if (spec.baseline.type == "ibis") {
-    auto n = std::make_unique<navigation::IbisNavigator>(robot, spec.controller, spec.robot.sensors,
-                                                      spec.robot.platform.track_m);
+    auto n = std::make_unique<navigation::IbisNavigator>(robot, &robot, spec.controller, spec.robot.sensors);
     ibis_nav = n.get();
     nav_owner = std::move(n);
   } else if (spec.baseline.type == "path_tracker") {
     const std::vector<Vec2> path = plannedPath(spec, result);
     nav_owner = std::make_unique<navigation::PathTrackerNavigator>(
-        robot, control::pathTrackerParamsFrom(spec.controller), path, spec.robot.platform.track_m, control_period_s);
+        robot, control::pathTrackerParamsFrom(spec.controller), path, spec.robot.platform.body.track_m, control_period_s);
   } else {
     nav_owner = navigation::makeMrptReactiveNavigator(
         robot, spec.robot.platform, spec.controller.semiautonomy_speed_max_mps, spec.baseline.mrpt_yaw_rate_max_degps,

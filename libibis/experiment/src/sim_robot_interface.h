@@ -23,7 +23,7 @@ class SimRobotInterface final : public mrpt::nav::CRobot2NavInterface, public na
   SimRobotInterface(sim::Simulation& sim, const SensorFrame& delivered, const localisation::GpsInsLocaliser& localiser,
                     teleop::OperatorModel& op, const Vec2& goal_W)
       : sim_(sim), delivered_(delivered), localiser_(localiser), operator_(op), goal_W_(goal_W),
-        track_m_(sim.robot().platform.track_m) {
+        track_m_(sim.robot().platform.body.track_m) {
     health_.rangefinder_failed.assign(sim.robot().sensors.rangefinders.size(), false);
   }
 

@@ -10,8 +10,8 @@ using T = FaultType;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double periodOf(const FaultSpec& f, const SensorSuiteSpec& s) {
-  if (f.kind == SensorKind::Scanner) return 1.0 / s.scanner.rate_hz;
-  return 1.0 / s.rangefinders.at(static_cast<std::size_t>(f.sensor_index)).rate_hz;
+  if (f.id.kind == SensorKind::Scanner) return 1.0 / s.scanner.rate_hz;
+  return 1.0 / s.rangefinders.at(static_cast<std::size_t>(f.id.index)).rate_hz;
 }
 
 double silenceLimit(double period_s, const DetectorThresholds& th) {
@@ -31,13 +31,13 @@ const char* toString(Detectability d) {
 }
 
 Detectability detectability(const FaultSpec& f, const SensorSuiteSpec& s, const DetectorThresholds& th) {
-  if (f.kind != SensorKind::Scanner && f.kind != SensorKind::Rangefinder) return Detectability::Unmonitored;
+  if (f.id.kind != SensorKind::Scanner && f.id.kind != SensorKind::Rangefinder) return Detectability::Unmonitored;
   const double period = periodOf(f, s);
   const double limit = silenceLimit(period, th);
   const double duration = f.end_s ? *f.end_s - f.onset_s : kInf;
   switch (f.type) {
     case T::CommError: {
-      if (f.kind == SensorKind::Scanner && f.beams_deg) {
+      if (f.id.kind == SensorKind::Scanner && f.beams_deg) {
         int covered = 0;
         for (int i = 0; i < s.scanner.beams; ++i) {
           const double a = rad2deg(s.scanner.beamAngle(i));
@@ -86,8 +86,8 @@ DetectionScorer::DetectionScorer(std::vector<FaultSpec> faults, const SensorSuit
 }
 
 int DetectionScorer::slotOf(const FaultSpec& f) const {
-  if (f.kind == SensorKind::Scanner) return 0;
-  if (f.kind == SensorKind::Rangefinder) return 1 + f.sensor_index;
+  if (f.id.kind == SensorKind::Scanner) return 0;
+  if (f.id.kind == SensorKind::Rangefinder) return 1 + f.id.index;
   return -1;
 }
 

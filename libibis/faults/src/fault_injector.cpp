@@ -274,17 +274,11 @@ void process(Channel<R>& ch, const R& ideal, double t_s) {
   }
 }
 
-double rateOf(const FaultSpec& f, const SensorSuiteSpec& s) {
-  switch (f.kind) {
-    case SensorKind::Scanner: return s.scanner.rate_hz;
-    case SensorKind::Rangefinder: return s.rangefinders[static_cast<std::size_t>(f.sensor_index)].rate_hz;
-    case SensorKind::Radar: return s.radars[static_cast<std::size_t>(f.sensor_index)].rate_hz;
-    case SensorKind::Gps: return s.gps.rate_hz;
-    case SensorKind::Compass: return s.compass.rate_hz;
-    case SensorKind::Imu: return s.imu.rate_hz;
-    case SensorKind::Bumper: return 1000.0;  // sampled every step
-  }
-  return 1000.0;
+/// The sensor's sample rate (a delayed fault buffers one delay's worth of samples); bumpers are
+/// sampled every simulation step.
+double rateOf(const FaultSpec& f, const SensorRegistry& registry) {
+  const double r = registry.at(f.id).rate_hz;
+  return r > 0.0 ? r : 1000.0;
 }
 
 }  // namespace
@@ -356,12 +350,13 @@ FaultInjector::FaultInjector(std::vector<FaultSpec> faults, const SensorSuiteSpe
     m.ranges[k].env = Env{s.rangefinders[k].range_min_m, s.rangefinders[k].range_max_m, 0.0, &m.origin};
   m.gps.env = Env{0.0, 0.0, 0.0, &m.origin};
 
+  const SensorRegistry registry(s);
   for (std::size_t i = 0; i < faults_.size(); ++i) {
     const FaultSpec& f = faults_[i];
-    IBIS_CHECK(applies(f.type, f.kind), "fault type does not apply to the sensor kind: " + describe(f));
-    const auto k = static_cast<std::size_t>(f.sensor_index);
-    const double rate = rateOf(f, s);
-    switch (f.kind) {
+    IBIS_CHECK(applies(f.type, f.id.kind), "fault type does not apply to the sensor kind: " + describe(f));
+    const auto k = static_cast<std::size_t>(f.id.index);
+    const double rate = rateOf(f, registry);
+    switch (f.id.kind) {
       case SensorKind::Scanner: {
         addFault(m.scan, i, f, run_rng, rate, scan_proto);
         auto& rt = m.scan.faults.back();
@@ -389,6 +384,8 @@ FaultInjector::FaultInjector(std::vector<FaultSpec> faults, const SensorSuiteSpe
       case SensorKind::Gps: addFault(m.gps, i, f, run_rng, rate, GpsReading{}); break;
       case SensorKind::Compass: addFault(m.compass, i, f, run_rng, rate, CompassReading{}); break;
       case SensorKind::Imu: addFault(m.imu, i, f, run_rng, rate, ImuReading{}); break;
+      case SensorKind::Inclinometer:
+      case SensorKind::Odometry: break;  // no fault types apply (checked above)
     }
   }
   // The pointers in the channels refer to faults_'s elements: faults_ is never resized again.

@@ -58,41 +58,20 @@ double angleParam(const io::Node& n, const std::string& key_rad, const std::stri
   return r ? v : deg2rad(v);
 }
 
-struct Sensor {
-  SensorKind kind;
-  int index;
-  const ScannerSpec* scanner{nullptr};
-};
+bool takesFaults(SensorKind k) { return !applicableTypes(k).empty(); }
 
-FaultSpec parseOne(const io::Node& n, const SensorSuiteSpec& s) {
+FaultSpec parseOne(const io::Node& n, const SensorSuiteSpec& s, const SensorRegistry& registry) {
   n.expectMap();
   FaultSpec f;
   f.where = n.where();
 
   // --- which sensor
-  std::vector<std::pair<std::string, Sensor>> known;
-  known.push_back({s.scanner.name, {SensorKind::Scanner, 0, &s.scanner}});
-  for (std::size_t i = 0; i < s.rangefinders.size(); ++i)
-    known.push_back({s.rangefinders[i].name, {SensorKind::Rangefinder, static_cast<int>(i)}});
-  for (std::size_t i = 0; i < s.radars.size(); ++i)
-    known.push_back({s.radars[i].name, {SensorKind::Radar, static_cast<int>(i)}});
-  for (std::size_t i = 0; i < s.bumpers.size(); ++i)
-    known.push_back({s.bumpers[i].name, {SensorKind::Bumper, static_cast<int>(i)}});
-  known.push_back({s.gps.name, {SensorKind::Gps, 0}});
-  known.push_back({s.compass.name, {SensorKind::Compass, 0}});
-  known.push_back({s.imu.name, {SensorKind::Imu, 0}});
   const io::Node sn = n.at("sensor");
   f.sensor = sn.asString();
-  const Sensor* sensor = nullptr;
-  for (const auto& k : known)
-    if (k.first == f.sensor) sensor = &k.second;
-  if (sensor == nullptr) {
-    std::vector<std::string> names;
-    for (const auto& k : known) names.push_back(k.first);
-    sn.fail("unknown sensor '" + f.sensor + "'; sensors that take faults: " + joined(names));
-  }
-  f.kind = sensor->kind;
-  f.sensor_index = sensor->index;
+  const SensorInfo* sensor = registry.find(f.sensor);
+  if (sensor == nullptr || !takesFaults(sensor->id.kind))
+    sn.fail("unknown sensor '" + f.sensor + "'; sensors that take faults: " + registry.namesList(takesFaults));
+  f.id = sensor->id;
 
   // --- which type
   const io::Node tn = n.at("type");
@@ -108,17 +87,17 @@ FaultSpec parseOne(const io::Node& n, const SensorSuiteSpec& s) {
     for (T t : allFaultTypes()) names.push_back(toString(t));
     tn.fail("unknown fault type '" + type + "'; known types: " + joined(names));
   }
-  if (!applies(f.type, f.kind)) {
+  if (!applies(f.type, f.id.kind)) {
     std::vector<std::string> names;
-    for (T t : applicableTypes(f.kind)) names.push_back(toString(t));
-    tn.fail("fault type '" + type + "' does not apply to " + toString(f.kind) + " '" + f.sensor +
-            "'; types for a " + toString(f.kind) + ": " + joined(names));
+    for (T t : applicableTypes(f.id.kind)) names.push_back(toString(t));
+    tn.fail("fault type '" + type + "' does not apply to " + toString(f.id.kind) + " '" + f.sensor +
+            "'; types for a " + toString(f.id.kind) + ": " + joined(names));
   }
 
   // --- keys: common + the type's parameters
   std::vector<std::string> allowed{"sensor", "type", "onset_s", "end_s"};
-  if (f.kind == SensorKind::Scanner && beamWise(f.type)) allowed.push_back("beams_deg");
-  for (const auto& k : paramKeys(f.type, f.kind)) allowed.push_back(k);
+  if (f.id.kind == SensorKind::Scanner && beamWise(f.type)) allowed.push_back("beams_deg");
+  for (const auto& k : paramKeys(f.type, f.id.kind)) allowed.push_back(k);
   n.allowKeys(allowed);
 
   f.onset_s = n.requireDouble("onset_s", 0.0);
@@ -149,16 +128,16 @@ FaultSpec parseOne(const io::Node& n, const SensorSuiteSpec& s) {
   const double inf = io::Node::kInf;
   switch (f.type) {
     case T::Noise:
-      if (f.kind == SensorKind::Compass) f.sigma_rad = angleParam(n, "sigma_rad", "sigma_deg", true);
-      else if (f.kind == SensorKind::Imu) f.sigma_radps = angleParam(n, "sigma_radps", "sigma_degps", true);
+      if (f.id.kind == SensorKind::Compass) f.sigma_rad = angleParam(n, "sigma_rad", "sigma_deg", true);
+      else if (f.id.kind == SensorKind::Imu) f.sigma_radps = angleParam(n, "sigma_radps", "sigma_degps", true);
       else {
         f.sigma_m = n.requireDouble("sigma_m", 0.0, 1000.0);
         if (!(f.sigma_m > 0.0)) n.at("sigma_m").fail("must be > 0, got " + format::exact(f.sigma_m));
       }
       break;
     case T::Bias:
-      if (f.kind == SensorKind::Compass) f.bias_rad = angleParam(n, "bias_rad", "bias_deg", false);
-      else if (f.kind == SensorKind::Imu) f.bias_radps = angleParam(n, "bias_radps", "bias_degps", false);
+      if (f.id.kind == SensorKind::Compass) f.bias_rad = angleParam(n, "bias_rad", "bias_deg", false);
+      else if (f.id.kind == SensorKind::Imu) f.bias_radps = angleParam(n, "bias_radps", "bias_degps", false);
       else f.bias_m = n.requireDouble("bias_m", -1000.0, 1000.0);
       break;
     case T::Scale:
@@ -230,19 +209,6 @@ const std::vector<FaultType>& allFaultTypes() {
   return all;
 }
 
-const char* toString(SensorKind k) {
-  switch (k) {
-    case SensorKind::Scanner: return "scanner";
-    case SensorKind::Rangefinder: return "rangefinder";
-    case SensorKind::Radar: return "radar";
-    case SensorKind::Bumper: return "bumper";
-    case SensorKind::Gps: return "gps";
-    case SensorKind::Compass: return "compass";
-    case SensorKind::Imu: return "imu";
-  }
-  return "?";
-}
-
 const std::vector<FaultType>& applicableTypes(SensorKind k) {
   static const std::vector<FaultType> ranging{T::CommError,      T::Off,      T::Stuck,        T::Noise,
                                               T::Bias,           T::Scale,    T::MaxRangeGlitch, T::Spurious,
@@ -260,8 +226,11 @@ const std::vector<FaultType>& applicableTypes(SensorKind k) {
     case SensorKind::Gps: return gps;
     case SensorKind::Compass:
     case SensorKind::Imu: return heading;
+    case SensorKind::Inclinometer:
+    case SensorKind::Odometry: break;
   }
-  return bumper;
+  static const std::vector<FaultType> none;
+  return none;
 }
 
 bool applies(FaultType t, SensorKind k) {
@@ -275,8 +244,9 @@ std::vector<FaultSpec> parseFaults(const io::Node& list, const SensorSuiteSpec& 
   if (list.isNull()) return out;
   list.expectSequence();
   out.reserve(list.size());
+  const SensorRegistry registry(sensors);
   for (std::size_t i = 0; i < list.size(); ++i) {
-    out.push_back(parseOne(list[i], sensors));
+    out.push_back(parseOne(list[i], sensors, registry));
     if (out.back().type == T::Delayed)
       for (std::size_t j = 0; j + 1 < out.size(); ++j)
         if (out[j].type == T::Delayed && out[j].sensor == out.back().sensor)
@@ -304,13 +274,13 @@ std::string toYaml(const std::vector<FaultSpec>& faults) {
     if (f.beams_deg) os << ", beams_deg: [" << format::exact(f.beams_deg->first) << ", " << format::exact(f.beams_deg->second) << "]";
     switch (f.type) {
       case T::Noise:
-        if (f.kind == SensorKind::Compass) os << ", sigma_rad: " << format::exact(f.sigma_rad);
-        else if (f.kind == SensorKind::Imu) os << ", sigma_radps: " << format::exact(f.sigma_radps);
+        if (f.id.kind == SensorKind::Compass) os << ", sigma_rad: " << format::exact(f.sigma_rad);
+        else if (f.id.kind == SensorKind::Imu) os << ", sigma_radps: " << format::exact(f.sigma_radps);
         else os << ", sigma_m: " << format::exact(f.sigma_m);
         break;
       case T::Bias:
-        if (f.kind == SensorKind::Compass) os << ", bias_rad: " << format::exact(f.bias_rad);
-        else if (f.kind == SensorKind::Imu) os << ", bias_radps: " << format::exact(f.bias_radps);
+        if (f.id.kind == SensorKind::Compass) os << ", bias_rad: " << format::exact(f.bias_rad);
+        else if (f.id.kind == SensorKind::Imu) os << ", bias_radps: " << format::exact(f.bias_radps);
         else os << ", bias_m: " << format::exact(f.bias_m);
         break;
       case T::Scale: os << ", scale: " << format::exact(f.scale); break;

@@ -34,7 +34,7 @@ std::unique_ptr<mrpt::nav::CAbstractNavigator> makeMrptReactiveNavigator(
   if (!in) throw std::runtime_error("cannot read the MRPT reactive navigator configuration " + ini_file);
   std::stringstream body;
   body << in.rdbuf();
-  const double hx = 0.5 * p.length_m, hy = 0.5 * p.width_m;
+  const double hx = p.body.halfLength_m(), hy = p.body.halfWidth_m();
   std::ostringstream os;
   os << "@define ROBOT_MAX_V " << speed_max_mps << "\n"
      << "@define ROBOT_MAX_W " << yaw_rate_max_degps << "\n"

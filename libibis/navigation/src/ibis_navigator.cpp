@@ -35,12 +35,12 @@ void appendObstaclePoints(const ScannerSpec& scanner, const ScanReading& scan, m
 }
 
 // ---------------------------------------------------------------------------------------------
-IbisNavigator::IbisNavigator(mrpt::nav::CRobot2NavInterface& robot, const control::ControllerParams& params,
-                             const SensorSuiteSpec& robot_build, double track_m)
+IbisNavigator::IbisNavigator(mrpt::nav::CRobot2NavInterface& robot, IbisSensorSource* sensors,
+                             const control::ControllerParams& params, const SensorSuiteSpec& robot_build)
     : mrpt::nav::CWaypointsNavigator(robot),
+      sensors_(sensors),
       build_(robot_build),
-      track_m_(track_m),
-      controller_(std::make_unique<control::IbisController>(params, robot_build, track_m)) {
+      controller_(std::make_unique<control::IbisController>(params, robot_build)) {
   // The study's runs last up to Tmax = 100 s and may make slow progress around obstacles: the
   // MRPT "not approaching the target" alarm would abort them, so leave the verdict to the metrics.
   params_abstract_navigator.alarm_seems_not_approaching_target_timeout = 1e9;
@@ -138,11 +138,10 @@ void IbisNavigator::performNavigationStep() {
   in.X_WB_estimate = Pose2{m_curPoseVel.pose.x, m_curPoseVel.pose.y, m_curPoseVel.pose.phi};
   in.speed_mps = m_curPoseVel.velLocal.vx;
   in.goal_W = goal_W_;
-  auto* source = dynamic_cast<IbisSensorSource*>(&m_robot);
-  if (source) {
-    in.sensors = &source->ibisSensors();
-    in.health = source->ibisSensorHealth();
-    in.operator_command = source->operatorCommand();
+  if (sensors_ != nullptr) {
+    in.sensors = &sensors_->ibisSensors();
+    in.health = sensors_->ibisSensorHealth();
+    in.operator_command = sensors_->operatorCommand();
   } else {
     in.sensors = &sensorsFromObstacles();
     in.health.rangefinder_failed.assign(build_.rangefinders.size(), true);  // no rangefinders here
@@ -160,7 +159,7 @@ void IbisNavigator::performNavigationStep() {
   }
   CVehicleVelCmd_DiffDriven cmd;  // never copy-construct a CVehicleVelCmd (MRPT 2.5.8 aborts)
   cmd.lin_vel = 0.5 * (last_output_.command.right_mps + last_output_.command.left_mps);
-  cmd.ang_vel = (last_output_.command.right_mps - last_output_.command.left_mps) / track_m_;
+  cmd.ang_vel = (last_output_.command.right_mps - last_output_.command.left_mps) / build_.body.track_m;
   changeSpeeds(cmd);
   if (navlog_) writeNavlogRecord(in, cmd);
 }
@@ -178,7 +177,7 @@ void IbisNavigator::writeNavlogRecord(const control::ControllerInput& in, const 
   rec.cur_vel_local = m_curPoseVel.velLocal;
   const Vec2 g_B = in.X_WB_estimate.inverseTransformPoint(goal_W_);
   rec.WS_targets_relative.emplace_back(g_B.x(), g_B.y(), 0.0);
-  rec.robotShape_radius = 0.77;
+  rec.robotShape_radius = build_.body.halfDiagonal_m();
   appendObstaclePoints(build_.scanner, in.sensors->scan, rec.WS_Obstacles);
   auto c = std::make_shared<CVehicleVelCmd_DiffDriven>();
   *c = dynamic_cast<const CVehicleVelCmd_DiffDriven&>(cmd);  // operator= is safe, the copy ctor is not

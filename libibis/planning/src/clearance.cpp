@@ -12,7 +12,7 @@ namespace ibis::planning {
 using detail::angleInSweep;
 using detail::pointSegmentDistance;
 
-double footprintRadius(const world::Footprint& fp) {
+double footprintRadius(const Footprint& fp) {
   return std::hypot(0.5 * fp.length_m + std::abs(fp.x_offset_m), 0.5 * fp.width_m);
 }
 

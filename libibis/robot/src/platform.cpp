@@ -39,7 +39,7 @@ double wheelUpdate(double v, double cmd, double a_lag, double dv_max, double v_m
 }  // namespace
 
 SkidSteerPlatform::SkidSteerPlatform(const PlatformParams& params, const Pose2& X_WB0) : params_(params) {
-  IBIS_CHECK(params.track_m > 0.0, "track_m must be > 0");
+  IBIS_CHECK(params.body.track_m > 0.0, "track_m must be > 0");
   IBIS_CHECK(params.wheel_speed_max_mps > 0.0, "wheel_speed_max_mps must be > 0");
   IBIS_CHECK(params.wheel_accel_max_mps2 > 0.0, "wheel_accel_max_mps2 must be > 0");
   IBIS_CHECK(params.wheel_lag_tau_s >= 0.0, "wheel_lag_tau_s must be >= 0");
@@ -61,7 +61,7 @@ void SkidSteerPlatform::step(const WheelSpeeds& cmd, double dt_s) {
 
   // Ground truth: skid-steer slip widens the effective track.
   s.v_mps = 0.5 * (s.left_wheel_mps + s.right_wheel_mps);
-  s.omega_radps = (s.right_wheel_mps - s.left_wheel_mps) / (p.slip_track_factor * p.track_m);
+  s.omega_radps = (s.right_wheel_mps - s.left_wheel_mps) / (p.slip_track_factor * p.body.track_m);
   s.accel_x_mps2 = (s.v_mps - v_old) / dt_s;
   integrateArc(s.X_WB, s.v_mps * dt_s, s.omega_radps * dt_s);
 
@@ -70,7 +70,7 @@ void SkidSteerPlatform::step(const WheelSpeeds& cmd, double dt_s) {
   s.encoder_left_mps = k * s.left_wheel_mps;
   s.encoder_right_mps = k * s.right_wheel_mps;
   s.encoder_v_mps = 0.5 * (s.encoder_left_mps + s.encoder_right_mps);
-  s.encoder_omega_radps = (s.encoder_right_mps - s.encoder_left_mps) / p.track_m;
+  s.encoder_omega_radps = (s.encoder_right_mps - s.encoder_left_mps) / p.body.track_m;
   integrateArc(s.X_OB_encoders, s.encoder_v_mps * dt_s, s.encoder_omega_radps * dt_s);
 
   s.t_s += dt_s;

@@ -64,7 +64,7 @@ class NameRegistry {
   std::map<std::string, std::string> seen_;
 };
 
-MountPose parseMount(const Node& m, const robot::PlatformParams& body) {
+MountPose parseMount(const Node& m, const BodySpec& body) {
   m.allowKeys({"x_m", "y_m", "z_m", "yaw_deg", "pitch_deg", "roll_deg"});
   MountPose p;
   const double hx = 0.5 * body.length_m + kEnvelopeMarginM;
@@ -91,12 +91,13 @@ robot::PlatformParams parsePlatform(const Node& n) {
                "wheel_accel_max_mps2", "wheel_lag_tau_s", "slip_track_factor", "encoder_scale_error"});
   robot::PlatformParams p;
   p.mass_kg = requirePositive(n, "mass_kg");
-  p.length_m = requirePositive(n, "length_m", 20.0);
-  p.width_m = requirePositive(n, "width_m", 20.0);
-  p.height_m = requirePositive(n, "height_m", 20.0);
-  p.track_m = requirePositive(n, "track_m");
-  if (p.track_m > p.width_m)
-    n.at("track_m").fail("must be <= width_m (" + format::general(p.width_m) + "), got " + format::general(p.track_m));
+  p.body.length_m = requirePositive(n, "length_m", 20.0);
+  p.body.width_m = requirePositive(n, "width_m", 20.0);
+  p.body.height_m = requirePositive(n, "height_m", 20.0);
+  p.body.track_m = requirePositive(n, "track_m");
+  if (p.body.track_m > p.body.width_m)
+    n.at("track_m").fail("must be <= width_m (" + format::general(p.body.width_m) + "), got " +
+                         format::general(p.body.track_m));
   p.wheel_speed_max_mps = requirePositive(n, "wheel_speed_max_mps", 50.0);
   p.wheel_accel_max_mps2 = requirePositive(n, "wheel_accel_max_mps2");
   p.wheel_lag_tau_s = n.requireDouble("wheel_lag_tau_s", 0.0, 60.0);
@@ -105,7 +106,7 @@ robot::PlatformParams parsePlatform(const Node& n) {
   return p;
 }
 
-ScannerSpec parseScanner(const Node& n, const robot::PlatformParams& body) {
+ScannerSpec parseScanner(const Node& n, const BodySpec& body) {
   n.allowKeys({"name", "mount", "beams", "fov_deg", "range_min_m", "range_max_m", "noise_std_m", "rate_hz"});
   ScannerSpec s;
   s.name = requireName(n);
@@ -122,7 +123,7 @@ ScannerSpec parseScanner(const Node& n, const robot::PlatformParams& body) {
   return s;
 }
 
-RangefinderSpec parseRangefinder(const Node& n, const robot::PlatformParams& body) {
+RangefinderSpec parseRangefinder(const Node& n, const BodySpec& body) {
   n.allowKeys({"name", "mount", "range_min_m", "range_max_m", "noise_std_m", "rate_hz"});
   RangefinderSpec s;
   s.name = requireName(n);
@@ -133,7 +134,7 @@ RangefinderSpec parseRangefinder(const Node& n, const robot::PlatformParams& bod
   return s;
 }
 
-RadarSpec parseRadar(const Node& n, const robot::PlatformParams& body) {
+RadarSpec parseRadar(const Node& n, const BodySpec& body) {
   n.allowKeys({"name", "mount", "cone_half_angle_deg", "range_min_m", "range_max_m", "rate_hz"});
   RadarSpec s;
   s.name = requireName(n);
@@ -144,7 +145,7 @@ RadarSpec parseRadar(const Node& n, const robot::PlatformParams& body) {
   return s;
 }
 
-BumperSpec parseBumper(const Node& n, const robot::PlatformParams& body) {
+BumperSpec parseBumper(const Node& n, const BodySpec& body) {
   n.allowKeys({"name", "side", "depth_m"});
   BumperSpec s;
   s.name = requireName(n);
@@ -154,7 +155,7 @@ BumperSpec parseBumper(const Node& n, const robot::PlatformParams& body) {
   return s;
 }
 
-GpsSpec parseGps(const Node& n, const robot::PlatformParams& body) {
+GpsSpec parseGps(const Node& n, const BodySpec& body) {
   n.allowKeys({"name", "rate_hz", "noise_std_m", "noise_vertical_std_m", "antenna", "satellites", "hdop"});
   GpsSpec s;
   if (n.has("name")) s.name = requireName(n);
@@ -176,12 +177,12 @@ RobotDescription parseRobot(const Node& root) {
   d.source_file = root.file();
   d.name = requireName(root);
   d.platform = parsePlatform(root.at("platform"));
-  const robot::PlatformParams& body = d.platform;
+  const BodySpec& body = d.platform.body;
 
   const Node s = root.at("sensors");
   s.allowKeys({"scanner", "rangefinders", "radars", "bumpers", "gps", "compass", "inclinometer", "imu", "odometry"});
   SensorSuiteSpec& spec = d.sensors;
-  spec.body = {body.length_m, body.width_m, body.height_m};
+  spec.body = body;  // the sensors' (and the controller's) view of the one body description
   NameRegistry names;
 
   const Node scanner = s.at("scanner");

@@ -143,7 +143,7 @@ struct SensorSuite::Impl {
   std::vector<BodyRay> range_rays;
   std::vector<Vec3> radar_origin_B;
   std::vector<std::vector<Vec3>> radar_dirs_B;
-  std::vector<world::Footprint> bumper_fp;
+  std::vector<Footprint> bumper_fp;
 
   Schedule scan_clock, gps_clock, compass_clock, incl_clock, imu_clock, odo_clock;
   std::vector<Schedule> range_clocks, radar_clocks;

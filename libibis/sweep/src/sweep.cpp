@@ -16,10 +16,12 @@
 #include <sstream>
 
 #include "ibis/core/format.h"
+#include "ibis/core/sensor_registry.h"
 #include "ibis/core/stats.h"
 #include "ibis/faults/fault_spec.h"
 #include "ibis/io/csv.h"
 #include "ibis/io/yaml.h"
+#include "ibis/world/contact.h"
 #include "ibis/experiment/runner.h"
 
 namespace ibis::sweep {
@@ -140,19 +142,9 @@ SweepSpec loadSweep(const std::string& path) {
 
   // Every sensor of the robot by name, with its kind (for per-kind fault templates such as
   // {type: comm_error, radar: {type: off}}).
-  const SensorSuiteSpec& suite = base.robot.sensors;
+  const SensorRegistry registry(base.robot.sensors);
   std::map<std::string, std::string> kind_of;
-  for (const auto& r : suite.rangefinders) kind_of[r.name] = "rangefinder";
-  kind_of[suite.scanner.name] = "scanner";
-  for (const auto& r : suite.radars) kind_of[r.name] = "radar";
-  for (const auto& b : suite.bumpers) kind_of[b.name] = "bumper";
-  kind_of[suite.gps.name] = "gps";
-  kind_of[suite.compass.name] = "compass";
-  kind_of[suite.imu.name] = "imu";
-  kind_of[suite.inclinometer.name] = "inclinometer";
-  kind_of[suite.odometry.name] = "odometry";
-  static const std::vector<std::string> kKinds = {"rangefinder", "scanner", "radar",        "bumper", "gps",
-                                                  "compass",     "imu",     "inclinometer", "odometry"};
+  for (const SensorInfo& s : registry.all()) kind_of[s.name] = toString(s.id.kind);
 
   std::vector<std::vector<std::string>> sets{{}};
   if (const auto f = factors.find("failed_sensors")) sets = expandFailureSets(*f, kind_of);
@@ -200,8 +192,9 @@ SweepSpec loadSweep(const std::string& path) {
       experiment::ExperimentSpec b = base;
       b.world_file = wf;
       b.world = world::loadWorld(wf);
-      if (!b.world.bounds.contains(b.start.position()) || world::pointInsideObstacle(b.world, b.start.position(), 0.43))
-        (*ws)[i].fail("the base experiment's start is not free in this world");
+      if (!b.world.bounds.contains(b.start.position()) ||
+          world::ContactChecker(b.world).inContact(b.start, b.robot.platform.footprint()))
+        (*ws)[i].fail("the base experiment's start is not free in this world (the robot's footprint overlaps an obstacle)");
       if (!b.world.bounds.contains(b.goal_m) || world::pointInsideObstacle(b.world, b.goal_m))
         (*ws)[i].fail("the base experiment's goal is not free in this world");
       spec.world_names.push_back(b.world.name);
@@ -223,7 +216,7 @@ SweepSpec loadSweep(const std::string& path) {
           const YAML::Node chosen = t.has(kind) ? t.at(kind).raw() : t.raw();
           for (auto it = chosen.begin(); it != chosen.end(); ++it) {
             const std::string key = it->first.as<std::string>();
-            if (std::find(kKinds.begin(), kKinds.end(), key) == kKinds.end()) f[key] = YAML::Clone(it->second);
+            if (!sensorKindFromString(key)) f[key] = YAML::Clone(it->second);
           }
           f["sensor"] = sensor;
           f["onset_s"] = onsets[oi];

@@ -102,7 +102,7 @@ struct LoopResult {
 /// fail_at_s: from then on the health flags below hold (failure detected at t0 = 1 s).
 LoopResult closedLoop(Fixture& fx, const std::vector<Cylinder>& cyl, const Vec2& goal, double t_max_s = 100.0,
                       const SensorHealth* after_failure = nullptr, double fail_at_s = 1.0) {
-  IbisController ctrl(fx.params, fx.build, kTrack);
+  IbisController ctrl(fx.params, fx.build);
   const double B = fx.params.track_eff_factor * kTrack, dt = 0.05;
   Pose2 X{0, 0, 0};
   LoopResult res;
@@ -132,7 +132,7 @@ LoopResult closedLoop(Fixture& fx, const std::vector<Cylinder>& cyl, const Vec2&
 
 TEST(IbisControllerTest, OpenFieldGoalAheadDrivesAtTheSpeedCap) {
   Fixture fx;
-  IbisController ctrl(fx.params, fx.build, kTrack);
+  IbisController ctrl(fx.params, fx.build);
   sense(fx.build, Pose2{}, {}, fx.frame);
   fx.in.goal_W = Vec2(20.0, 0.0);
   const ControllerOutput out = ctrl.step(fx.in);
@@ -151,7 +151,7 @@ TEST(IbisControllerTest, FailuresLowerTheOpenFieldSpeed) {
   fx.in.goal_W = Vec2(20.0, 0.0);
   {
     fx.in.health.scanner_failed = true;  // c3 = 0: (1 - 0.6) + 0.4 * 0.6 = 0.64 of the cap
-    IbisController ctrl(fx.params, fx.build, kTrack);
+    IbisController ctrl(fx.params, fx.build);
     const ControllerOutput out = ctrl.step(fx.in);
     EXPECT_NEAR(out.command.left_mps, 0.64 * 1.4, 1e-9);
     EXPECT_NEAR(out.command.right_mps, 0.64 * 1.4, 1e-9);
@@ -159,7 +159,7 @@ TEST(IbisControllerTest, FailuresLowerTheOpenFieldSpeed) {
   {
     fx.in.health.scanner_failed = false;
     fx.in.health.rangefinder_failed[test::kFR] = true;  // c4 = 0.4 alpha(1)
-    IbisController ctrl(fx.params, fx.build, kTrack);
+    IbisController ctrl(fx.params, fx.build);
     const ControllerOutput out = ctrl.step(fx.in);
     const double alpha1 = 1.0 - std::pow(0.13, 0.88);
     EXPECT_NEAR(out.command.left_mps, (0.4 + 0.6 * (0.6 + 0.4 * alpha1)) * 1.4, 1e-9);
@@ -169,7 +169,7 @@ TEST(IbisControllerTest, FailuresLowerTheOpenFieldSpeed) {
 
 TEST(IbisControllerTest, GoalToTheLeftTurnsLeftWithinTheCap) {
   Fixture fx;
-  IbisController ctrl(fx.params, fx.build, kTrack);
+  IbisController ctrl(fx.params, fx.build);
   sense(fx.build, Pose2{}, {}, fx.frame);
   fx.in.goal_W = Vec2(10.0, 10.0);
   const ControllerOutput out = ctrl.step(fx.in);
@@ -185,7 +185,7 @@ TEST(IbisControllerTest, GoalToTheLeftTurnsLeftWithinTheCap) {
 
 TEST(IbisControllerTest, ObstacleAheadRightSlowsAndTurnsLeft) {
   Fixture fx;
-  IbisController ctrl(fx.params, fx.build, kTrack);
+  IbisController ctrl(fx.params, fx.build);
   sense(fx.build, Pose2{}, {Cylinder{Vec2(4.0, -0.4), 0.5, 1.5}}, fx.frame);
   fx.in.goal_W = Vec2(20.0, 0.0);
   const ControllerOutput out = ctrl.step(fx.in);
@@ -197,7 +197,7 @@ TEST(IbisControllerTest, ObstacleAheadRightSlowsAndTurnsLeft) {
 
 TEST(IbisControllerTest, BumperContactLatchesEmergencyStop) {
   Fixture fx;
-  IbisController ctrl(fx.params, fx.build, kTrack);
+  IbisController ctrl(fx.params, fx.build);
   sense(fx.build, Pose2{}, {}, fx.frame);
   fx.in.goal_W = Vec2(20.0, 0.0);
   EXPECT_GT(ctrl.step(fx.in).command.left_mps, 0.0);
@@ -218,7 +218,7 @@ TEST(IbisControllerTest, BumperContactLatchesEmergencyStop) {
 
 TEST(IbisControllerTest, GoalReachedStopsAndLatches) {
   Fixture fx;
-  IbisController ctrl(fx.params, fx.build, kTrack);
+  IbisController ctrl(fx.params, fx.build);
   sense(fx.build, Pose2{}, {}, fx.frame);
   fx.in.goal_W = Vec2(0.45, 0.0);
   ControllerOutput out = ctrl.step(fx.in);
@@ -230,13 +230,13 @@ TEST(IbisControllerTest, GoalReachedStopsAndLatches) {
   EXPECT_EQ(out.mode, Mode::GoalReached);
   EXPECT_DOUBLE_EQ(out.command.left_mps, 0.0);
   fx.in.goal_W = Vec2(0.51, 0.0);
-  IbisController fresh(fx.params, fx.build, kTrack);
+  IbisController fresh(fx.params, fx.build);
   EXPECT_EQ(fresh.step(fx.in).mode, Mode::Semiautonomy);  // 0.51 m > 0.5 m
 }
 
 TEST(IbisControllerTest, TeleoperationPassesTheOperatorCommand) {
   Fixture fx;
-  IbisController ctrl(fx.params, fx.build, kTrack);
+  IbisController ctrl(fx.params, fx.build);
   sense(fx.build, Pose2{}, {}, fx.frame);
   fx.in.goal_W = Vec2(20.0, 0.0);
   ctrl.requestTeleoperation("gps: no fix");
@@ -255,7 +255,7 @@ TEST(IbisControllerTest, TeleoperationPassesTheOperatorCommand) {
 TEST(IbisControllerTest, OperatorAbortAtTheConfiguredTime) {
   Fixture fx;
   fx.params.operator_abort_t_s = 5.0;
-  IbisController ctrl(fx.params, fx.build, kTrack);
+  IbisController ctrl(fx.params, fx.build);
   sense(fx.build, Pose2{}, {}, fx.frame);
   fx.in.goal_W = Vec2(20.0, 0.0);
   fx.in.t_s = 4.95;
@@ -268,7 +268,7 @@ TEST(IbisControllerTest, OperatorAbortAtTheConfiguredTime) {
 
 TEST(IbisControllerTest, StepDoesNotAllocate) {
   Fixture fx;
-  IbisController ctrl(fx.params, fx.build, kTrack);
+  IbisController ctrl(fx.params, fx.build);
   sense(fx.build, Pose2{}, {Cylinder{Vec2(4.0, -0.4), 0.5, 1.5}, Cylinder{Vec2(6.0, 1.5), 0.5, 1.5}}, fx.frame);
   fx.in.goal_W = Vec2(20.0, 0.0);
   (void)ctrl.step(fx.in);
@@ -336,7 +336,7 @@ TEST(IbisControllerTest, ScannerFailedGoalHeadingSteersForTheClearDirection) {
   // itself, so it turns the same way as the Braitenberg map. Obstacle ahead, slightly right.
   Fixture fx;
   fx.in.health.scanner_failed = true;
-  IbisController ctrl(fx.params, fx.build, kTrack);
+  IbisController ctrl(fx.params, fx.build);
   sense(fx.build, Pose2{}, {Cylinder{Vec2(2.6, -0.2), 0.45, 1.2}}, fx.frame);
   ASSERT_TRUE(fx.frame.ranges[test::kFC].echo) << "the centre rangefinder must see the cylinder";
   fx.in.goal_W = Vec2(20.0, 0.0);  // straight ahead: the plain goal heading would not turn at all

@@ -228,7 +228,7 @@ struct ControllerFixture {
 
 TEST(FailureDetectionTest, ControllerWeightsFollowADetectedRangefinderCommError) {
   ControllerFixture fx;
-  IbisController ctrl(fx.params, fx.build, 0.7);
+  IbisController ctrl(fx.params, fx.build);
   fx.frame = cleanFrame(fx.build, 0.0);
   ControllerOutput out = fx.step(ctrl, 0.0);
   EXPECT_DOUBLE_EQ(out.weights[3], 0.4);
@@ -252,7 +252,7 @@ TEST(FailureDetectionTest, ControllerWeightsFollowADetectedRangefinderCommError)
 
 TEST(FailureDetectionTest, ControllerDropsC3OnADetectedScannerCommError) {
   ControllerFixture fx;
-  IbisController ctrl(fx.params, fx.build, 0.7);
+  IbisController ctrl(fx.params, fx.build);
   fx.frame = cleanFrame(fx.build, 0.0);
   std::fill(fx.frame.scan.range_m.begin(), fx.frame.scan.range_m.end(), 0.01);
   std::fill(fx.frame.scan.valid.begin(), fx.frame.scan.valid.end(), 1);
@@ -266,7 +266,7 @@ TEST(FailureDetectionTest, ControllerDropsC3OnADetectedScannerCommError) {
 
 TEST(FailureDetectionTest, ForcedFlagsStillWorkAndDetectionCanBeSwitchedOff) {
   ControllerFixture fx;
-  IbisController ctrl(fx.params, fx.build, 0.7);
+  IbisController ctrl(fx.params, fx.build);
   fx.frame = cleanFrame(fx.build, 0.0);
   fx.in.health.scanner_failed = true;  // forced from outside (clean readings)
   ControllerOutput out = fx.step(ctrl, 0.0);
@@ -275,7 +275,7 @@ TEST(FailureDetectionTest, ForcedFlagsStillWorkAndDetectionCanBeSwitchedOff) {
 
   ControllerFixture off;
   off.params.detection.enabled = false;
-  IbisController blind(off.params, off.build, 0.7);
+  IbisController blind(off.params, off.build);
   off.frame = cleanFrame(off.build, 0.0);
   off.frame.ranges[kFR].range_m = 0.01;
   out = off.step(blind, 0.0);

@@ -32,12 +32,12 @@ TEST(FaultSpecTest, ParsesTheDocumentedExamples) {
       "  - {sensor: compass, type: noise, sigma_deg: 2, onset_s: 0}\n");
   ASSERT_EQ(f.size(), 4u);
   EXPECT_EQ(f[0].sensor, "FR");
-  EXPECT_EQ(f[0].kind, SensorKind::Rangefinder);
-  EXPECT_EQ(f[0].sensor_index, test::kFR);
+  EXPECT_EQ(f[0].id.kind, SensorKind::Rangefinder);
+  EXPECT_EQ(f[0].id.index, test::kFR);
   EXPECT_EQ(f[0].type, FaultType::CommError);
   EXPECT_DOUBLE_EQ(f[0].onset_s, 1.0);
   EXPECT_FALSE(f[0].end_s);
-  EXPECT_EQ(f[1].kind, SensorKind::Scanner);
+  EXPECT_EQ(f[1].id.kind, SensorKind::Scanner);
   ASSERT_TRUE(f[1].beams_deg);
   EXPECT_DOUBLE_EQ(f[1].beams_deg->first, -50.0);
   EXPECT_DOUBLE_EQ(f[1].beams_deg->second, -20.0);

@@ -57,7 +57,7 @@ RunResult figureEight(double duration_s, std::uint64_t seed, int update_every = 
 
   const double dt = 0.01;
   const double v = 1.0, dv = 0.05;
-  const double omega = 2.0 * dv / (robot.platform.slip_track_factor * robot.platform.track_m);
+  const double omega = 2.0 * dv / (robot.platform.slip_track_factor * robot.platform.body.track_m);
   const double lap_s = 2.0 * kPi / omega;
 
   // Dead reckoning as a plain INS would do it: encoder travel, raw gyro heading (bias uncorrected).

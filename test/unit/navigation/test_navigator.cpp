@@ -71,7 +71,7 @@ TEST(IbisNavigator, DrivesMrptsOwnSimulatorAroundAnObstacle) {
   const std::vector<Circle> world = {{6.0, 0.1, 0.6}};
   MrptSimRobot robot(sim, world);
   const control::ControllerParams params;  // documented defaults
-  navigation::IbisNavigator nav(robot, params, buildWithoutRangefinderReturns(), 0.7);
+  navigation::IbisNavigator nav(robot, nullptr, params, buildWithoutRangefinderReturns());
   nav.initialize();
   nav.navigateTo(Vec2(12.0, 0.0), 0.5);
 

@@ -70,7 +70,7 @@ double rectRectSigned(const Rect& A, const Rect& B) {
 }
 
 // Exact signed clearance of the footprint at X_WB to the obstacles whose z range overlaps the body.
-double exactSignedClearance(const world::World& w, const Pose2& X, const world::Footprint& fp) {
+double exactSignedClearance(const world::World& w, const Pose2& X, const Footprint& fp) {
   const Vec2 c = X.transformPoint({fp.x_offset_m, 0.0});
   const Rect F = rect(c, {fp.length_m, fp.width_m}, X.yaw_rad);
   double d = std::numeric_limits<double>::infinity();
@@ -90,7 +90,7 @@ struct Tally {
 Tally crossCheck(const world::World& w, int n, std::uint64_t seed) {
   const world::ContactChecker cc(w);
   const BulletWorld bullet(w, /*with_ground=*/false);  // the body rests on the ground
-  const world::Footprint fp;  // IBIS: 1.3 x 0.85 x 0.95 m
+  const Footprint fp;  // IBIS: 1.3 x 0.85 x 0.95 m
   Rng rng(seed);
   Tally t;
   const std::size_t n_obs = w.boxes.size() + w.cylinders.size();
@@ -160,7 +160,7 @@ TEST(ContactCrossCheck, BulletOracleOnHandCase) {
   b.centre_m = {2.0, 0.0};
   w.boxes.push_back(b);
   const BulletWorld bullet(w, false);
-  const world::Footprint fp;
+  const Footprint fp;
   EXPECT_FALSE(bullet.inContact({0.84, 0.0, 0.0}, fp));
   EXPECT_TRUE(bullet.inContact({0.86, 0.0, 0.0}, fp));
   // an overhang above the robot's top (0.95 m) is no contact; one at 0.9 m is

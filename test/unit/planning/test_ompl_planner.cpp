@@ -16,7 +16,7 @@ namespace {
 void expectFootprintFree(const world::World& w, const InflatedObstacles& obs, const std::vector<Vec2>& path,
                          const std::string& what) {
   const world::ContactChecker checker(w);
-  const world::Footprint fp;
+  const Footprint fp;
   int contacts = 0, clipped = 0;
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Vec2 a = path[i - 1], b = path[i];
@@ -38,7 +38,7 @@ TEST_P(OmplPlanners, PaperWorld) {
   const world::World w = world::loadWorld(std::string(IBIS_SOURCE_DIR) + "/maps/paper.yaml");
   // A millimetre above the half-diagonal, so the rectangle at any yaw stays strictly clear of
   // the obstacles ContactChecker tests with "touching counts".
-  const double r = footprintRadius(world::Footprint{}) + 1e-3;
+  const double r = footprintRadius(Footprint{}) + 1e-3;
   const InflatedObstacles obs(w, r, 0.95);
   const auto opt = exactShortestPath(obs, w.start.position(), w.goal_m);
   ASSERT_TRUE(opt);
@@ -64,7 +64,7 @@ TEST_P(OmplPlanners, PaperWorld) {
 TEST_P(OmplPlanners, RandomWorldsNeverBeatTheOptimum) {
   for (std::uint64_t seed : {1u, 2u}) {
     const world::World w = testing::randomPlanningWorld(seed);
-    const double r = footprintRadius(world::Footprint{}) + 1e-3;
+    const double r = footprintRadius(Footprint{}) + 1e-3;
     const InflatedObstacles obs(w, r, 0.95);
     const auto opt = exactShortestPath(obs, w.start.position(), w.goal_m);
     PlannerOptions po;
@@ -85,7 +85,7 @@ INSTANTIATE_TEST_SUITE_P(All, OmplPlanners, ::testing::Values("rrtstar", "inform
 
 TEST(OmplPlanner, CostThresholdStopsEarlyAndIterationLimitIsHonoured) {
   const world::World w = world::loadWorld(std::string(IBIS_SOURCE_DIR) + "/maps/paper.yaml");
-  const InflatedObstacles obs(w, footprintRadius(world::Footprint{}), 0.95);
+  const InflatedObstacles obs(w, footprintRadius(Footprint{}), 0.95);
   const auto opt = exactShortestPath(obs, w.start.position(), w.goal_m);
   ASSERT_TRUE(opt);
   PlannerOptions po;

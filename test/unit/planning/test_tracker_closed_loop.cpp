@@ -39,7 +39,7 @@ LoopResult drive(const std::vector<Vec2>& path, const Pose2& X0, double settle_s
                  const world::World* w = nullptr) {
   const robot::PlatformParams pp;
   robot::SkidSteerPlatform robot(pp, X0);
-  control::PathTracker tracker(control::PathTrackerParams{}, pp.track_m);
+  control::PathTracker tracker(control::PathTrackerParams{}, pp.body.track_m);
   std::optional<world::ContactChecker> checker;
   if (w) checker.emplace(*w);
   LoopResult r;
@@ -95,7 +95,7 @@ TEST(PathTrackerClosedLoop, DrivesThePaperOptimumWithoutContact) {
   // along it, the body's side faces an obstacle at half-width 0.425 m: 0.35 m of slack that the
   // tracking error (corner cutting, lag, slip) must not use up.
   const world::World w = world::loadWorld(std::string(IBIS_SOURCE_DIR) + "/maps/paper.yaml");
-  const auto opt = exactShortestPath(w, w.start.position(), w.goal_m, footprintRadius(world::Footprint{}));
+  const auto opt = exactShortestPath(w, w.start.position(), w.goal_m, footprintRadius(Footprint{}));
   ASSERT_TRUE(opt);
   const LoopResult res = drive(opt->polyline, w.start, 3.0, 100.0, &w);
   EXPECT_TRUE(res.finished);

@@ -200,7 +200,7 @@ TEST(ExactShortestPath, NoPathWhenEnclosedOrStartBlocked) {
 
 TEST(ExactShortestPath, PaperWorldIsShortAndFree) {
   const world::World w = world::loadWorld(std::string(IBIS_SOURCE_DIR) + "/maps/paper.yaml");
-  const double r = footprintRadius(world::Footprint{});
+  const double r = footprintRadius(Footprint{});
   EXPECT_NEAR(r, std::hypot(0.65, 0.425), 1e-12);
   const InflatedObstacles obs(w, r, 0.95);
   const Vec2 s = w.start.position(), g = w.goal_m;

@@ -78,10 +78,10 @@ TEST(RobotFile, DefaultIbisFileLoadsWithDocumentedValues) {
   const RobotDescription d = loadRobot(kSrc + "/experiments/robots/ibis.yaml");
   EXPECT_EQ(d.name, "ibis");
   EXPECT_EQ(d.platform.mass_kg, 295.0);
-  EXPECT_EQ(d.platform.length_m, 1.3);
-  EXPECT_EQ(d.platform.width_m, 0.85);
-  EXPECT_EQ(d.platform.height_m, 0.95);
-  EXPECT_EQ(d.platform.track_m, 0.70);
+  EXPECT_EQ(d.platform.body.length_m, 1.3);
+  EXPECT_EQ(d.platform.body.width_m, 0.85);
+  EXPECT_EQ(d.platform.body.height_m, 0.95);
+  EXPECT_EQ(d.platform.body.track_m, 0.70);
   EXPECT_EQ(d.platform.wheel_speed_max_mps, 2.78);
   EXPECT_EQ(d.platform.wheel_accel_max_mps2, 1.5);
   EXPECT_EQ(d.platform.wheel_lag_tau_s, 0.15);

@@ -55,8 +55,8 @@ TEST(Simulation, DrivingIntoABoxStopsAtTheFaceWithoutPenetration) {
   const sensors::RobotDescription& robot = robotFile();
   sim::Simulation sim(w, robot, w.start, Rng(1).child("run/0"));
   const world::ContactChecker oracle(w);
-  const world::Footprint fp = robot.platform.footprint();
-  const double x_contact = kBoxFaceX_m - 0.5 * robot.platform.length_m;  // 3.85 m
+  const Footprint fp = robot.platform.footprint();
+  const double x_contact = kBoxFaceX_m - 0.5 * robot.platform.body.length_m;  // 3.85 m
 
   // 10 s at 1 m/s: the face is reached after ~4.5 s, then the robot keeps pushing for ~5 s.
   for (int k = 0; k < 1000; ++k) {
@@ -100,7 +100,7 @@ TEST(Simulation, FrontBumperFeelsTheBoxBeforeTheBodyHits) {
   const int front = bumperIndex("bumper_front");
   const int rear = bumperIndex("bumper_rear");
   const double depth_m = robot.sensors.bumpers[front].depth_m;  // 0.05: the strip reaches this far ahead of the face
-  const double x_contact = kBoxFaceX_m - 0.5 * robot.platform.length_m;
+  const double x_contact = kBoxFaceX_m - 0.5 * robot.platform.body.length_m;
 
   double t_bumper = -1.0, gap_at_bumper = -1.0, t_body = -1.0;
   for (int k = 0; k < 800 && t_body < 0.0; ++k) {

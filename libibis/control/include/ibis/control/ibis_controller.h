@@ -9,7 +9,7 @@
 ///  - u_2 = (1 - sigma) V on both sides (speed.h);
 ///  - u_3 = sigma V f_3 -+ omega_3 B/2, omega_3 a correction relative to the target (vfh.h);
 ///  - u_4 = sigma V f_4 - crossed inhibitions (braitenberg.h);
-///  B = track_eff_factor * track_m. In the open, with nominal weights, sum = (V_cap, V_cap) when
+///  B = track_eff_factor * body.track_m. In the open, with nominal weights, sum = (V_cap, V_cap) when
 ///  the goal is ahead; the turning terms steer at the VFH direction (c3 K3 = K_psi).
 /// Each wheel is then limited to +-semiautonomy_speed_max_mps, scaling both wheels together so the
 /// turn is kept.
@@ -39,8 +39,8 @@ namespace ibis::control {
 
 class IbisController {
  public:
-  /// robot_build: the robot's known sensor layout; track_m: geometric wheel track.
-  IbisController(const ControllerParams& params, const SensorSuiteSpec& robot_build, double track_m);
+  /// robot_build: the robot's known body (footprint, track) and sensor layout.
+  IbisController(const ControllerParams& params, const SensorSuiteSpec& robot_build);
 
   ControllerOutput step(const ControllerInput& input);
   /// Back to the initial state (semiautonomy, empty tank, no VFH history, no latched mode).

@@ -60,7 +60,7 @@ struct SpeedParams {
   /// = 0.64 V for sigma = 0.6, the -37 % of the study's Sim 3 vmax.
   double avoid_speed_share{0.6};
   /// "Distance to the nearest obstacle" also counts obstacles beside the path: the clearance c
-  /// from the footprint (half sizes below) to the nearest obstacle point ahead of the body centre
+  /// from the robot's footprint (its body, from the robot file) to the nearest obstacle point ahead of the body centre
   /// (scanner obstacle beams and remembered holes/overhangs; live rangefinder echoes slow through f_4)
   /// scales V by m + (1 - m) clip(c / proximity_slowdown_m, 0, 1), m = proximity_speed_min, so
   /// the robot slows while it threads past obstacles but never stops beside one.
@@ -69,8 +69,6 @@ struct SpeedParams {
   /// more it slows", vmax / mean = 1.85).
   double proximity_slowdown_m{4.0};
   double proximity_speed_min{0.3};
-  double footprint_half_length_m{0.65};  ///< 1.3 m / 2
-  double footprint_half_width_m{0.425};  ///< 0.85 m / 2
 };
 
 /// Sub-behaviour 3: modified VFH+ on the raw scanner beams (paper.md §10.2-10.3).

@@ -92,12 +92,30 @@ struct OdometrySpec {
   double rate_hz{50.0};
 };
 
-/// The body the sensors sit on (the bumper strips span its width and height). Filled from the
-/// robot file's platform section; the defaults are the IBIS dimensions.
+/// A rectangle of the body frame's xy plane centred at (x_offset_m, 0), spanning [0, height_m]
+/// above the ground: the robot's body for contact and clearance, or a bumper strip.
+struct Footprint {
+  double length_m{1.3};
+  double width_m{0.85};
+  double height_m{0.95};
+  double x_offset_m{0.0};
+};
+
+/// The robot's body: a box length x width x height on the ground, centred on the body origin,
+/// its left and right wheels track_m apart. The one description of the robot's geometry, read
+/// from the robot file's platform section and used by the platform model, the contact checks,
+/// the sensors (bumper strips, envelope filter), the controller and the planners. The defaults
+/// are the IBIS dimensions.
 struct BodySpec {
   double length_m{1.3};
   double width_m{0.85};
   double height_m{0.95};
+  double track_m{0.70};  ///< distance between the left and right wheel (track) centres
+  [[nodiscard]] double halfLength_m() const { return 0.5 * length_m; }
+  [[nodiscard]] double halfWidth_m() const { return 0.5 * width_m; }
+  /// Radius of the smallest disc about the body origin that holds the footprint.
+  [[nodiscard]] double halfDiagonal_m() const { return std::hypot(0.5 * length_m, 0.5 * width_m); }
+  [[nodiscard]] Footprint footprint() const { return {length_m, width_m, height_m, 0.0}; }
 };
 
 struct SensorSuiteSpec {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "ibis/core/error.h"
+#include "ibis/core/sensor_registry.h"
 #include "ibis/core/sensor_specs.h"
 
 namespace ibis::io {
@@ -48,17 +49,13 @@ enum class FaultType {
 /// Every type, in declaration order.
 [[nodiscard]] const std::vector<FaultType>& allFaultTypes();
 
-enum class SensorKind { Scanner, Rangefinder, Radar, Bumper, Gps, Compass, Imu };
-[[nodiscard]] const char* toString(SensorKind k);
-
-/// The fault types that make sense for a sensor kind.
+/// The fault types that make sense for a sensor kind (none for the inclinometer and odometry).
 [[nodiscard]] const std::vector<FaultType>& applicableTypes(SensorKind k);
 [[nodiscard]] bool applies(FaultType t, SensorKind k);
 
 struct FaultSpec {
   std::string sensor;                  ///< sensor name from the robot file
-  SensorKind kind{SensorKind::Rangefinder};
-  int sensor_index{0};                 ///< index among the rangefinders / radars / bumpers (0 otherwise)
+  SensorId id{SensorKind::Rangefinder, 0};  ///< which sensor: kind and index among its kind
   /// Scanner only: the beams L_phi with phi in [first, second] degrees (positive left); all when unset.
   std::optional<std::pair<double, double>> beams_deg;
   FaultType type{FaultType::CommError};

@@ -4,11 +4,12 @@
 /// NAVIGATING / NAV_ERROR), the target-reached test, the events and the navlog format; ibis
 /// supplies the step (control::IbisController on the raw sensors).
 ///
-/// Raw sensors: a robot interface that also implements IbisSensorSource (the ibis simulator, a
-/// rawlog replay) hands the navigator the 101-beam scan and the rangefinders directly. Any other
-/// CRobot2NavInterface (e.g. MRPT's CRobot2NavInterfaceForSimulator_DiffDriven) is served through
-/// senseObstacles(): the obstacle points are binned into the scanner's beams, and the rangefinders
-/// count as unavailable (failed), which lowers c4 as the study prescribes.
+/// Raw sensors: the navigator takes an IbisSensorSource beside the robot interface (the ibis
+/// simulator, a rawlog replay), which hands it the 101-beam scan and the rangefinders directly.
+/// Without one (nullptr), any CRobot2NavInterface (e.g. MRPT's
+/// CRobot2NavInterfaceForSimulator_DiffDriven) is served through senseObstacles(): the obstacle
+/// points are binned into the scanner's beams, and the rangefinders count as unavailable
+/// (failed), which lowers c4 as the study prescribes.
 ///
 /// Commands: wheel speeds (u_L, u_R) are sent as CVehicleVelCmd_DiffDriven with
 ///   lin_vel = (u_R + u_L)/2,  ang_vel = (u_R - u_L)/track_m
@@ -43,7 +44,7 @@ constexpr double kObstacleMinHeight_m = 0.10;
 /// as robot-frame 3D points (the fan lies in the scanner's tilted plane).
 void appendObstaclePoints(const ScannerSpec& scanner, const ScanReading& scan, mrpt::maps::CSimplePointsMap& points);
 
-/// The typed extension of CRobot2NavInterface for robots with the IBIS sensor suite.
+/// What a robot with the IBIS sensor suite offers the navigator beside MRPT's robot interface.
 class IbisSensorSource {
  public:
   virtual ~IbisSensorSource() = default;
@@ -72,8 +73,10 @@ class SimulatedClock {
 
 class IbisNavigator : public mrpt::nav::CWaypointsNavigator {
  public:
-  IbisNavigator(mrpt::nav::CRobot2NavInterface& robot, const control::ControllerParams& params,
-                const SensorSuiteSpec& robot_build, double track_m);
+  /// `sensors` may be nullptr (see above); it must outlive the navigator. The body (track, footprint)
+  /// and the sensor layout come from `robot_build` (the robot file).
+  IbisNavigator(mrpt::nav::CRobot2NavInterface& robot, IbisSensorSource* sensors,
+                const control::ControllerParams& params, const SensorSuiteSpec& robot_build);
   ~IbisNavigator() override;
 
   void initialize() override;
@@ -102,8 +105,8 @@ class IbisNavigator : public mrpt::nav::CWaypointsNavigator {
   const SensorFrame& sensorsFromObstacles();
   void writeNavlogRecord(const control::ControllerInput& in, const mrpt::kinematics::CVehicleVelCmd& cmd);
 
+  IbisSensorSource* sensors_;
   SensorSuiteSpec build_;
-  double track_m_;
   std::unique_ptr<control::IbisController> controller_;
   control::ControllerOutput last_output_;
   bool has_output_{false};

@@ -23,7 +23,7 @@ constexpr double kTouchTolerance_m = 1e-9;
 
 /// Half-diagonal of the footprint measured from the body origin (the radius of the smallest disc
 /// centred at the origin that contains the body at every yaw).
-[[nodiscard]] double footprintRadius(const world::Footprint& fp);
+[[nodiscard]] double footprintRadius(const Footprint& fp);
 
 class InflatedObstacles {
  public:

@@ -46,7 +46,7 @@ struct ExactPathOptions {
 /// Convenience: inflates the world's obstacles by radius_m for a robot of the given height.
 [[nodiscard]] std::optional<ExactPath> exactShortestPath(const world::World& world, const Vec2& start,
                                                          const Vec2& goal, double radius_m,
-                                                         double robot_height_m = world::Footprint{}.height_m);
+                                                         double robot_height_m = Footprint{}.height_m);
 
 /// Length of a polyline.
 [[nodiscard]] double polylineLength(const std::vector<Vec2>& path);

@@ -7,23 +7,20 @@
 /// from ground truth, so odometry drifts in heading as on the real robot.
 #include "ibis/core/geometry.h"
 #include "ibis/core/wheel_speeds.h"
-#include "ibis/world/contact.h"
+#include "ibis/core/sensor_specs.h"
 
 namespace ibis::robot {
 
 struct PlatformParams {
   double mass_kg{295.0};
-  double length_m{1.3};
-  double width_m{0.85};
-  double height_m{0.95};
-  double track_m{0.70};              ///< distance between left and right wheel centres
+  BodySpec body;                     ///< length, width, height, track (the robot file's platform section)
   double wheel_speed_max_mps{2.78};  ///< 10 km/h
   double wheel_accel_max_mps2{1.5};
   double wheel_lag_tau_s{0.15};
   double slip_track_factor{1.4};     ///< effective track / geometric track (>= 1)
   double encoder_scale_error{0.01};  ///< encoders over-read wheel travel by this fraction
 
-  [[nodiscard]] world::Footprint footprint() const { return {length_m, width_m, height_m, 0.0}; }
+  [[nodiscard]] Footprint footprint() const { return body.footprint(); }
 };
 
 struct PlatformState {

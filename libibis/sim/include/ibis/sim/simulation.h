@@ -45,7 +45,7 @@ class Simulation {
   robot::SkidSteerPlatform platform_;
   sensors::SensorSuite suite_;
   world::ContactChecker contact_;
-  world::Footprint footprint_;
+  Footprint footprint_;
   SensorFrame frame_;
   int collisions_{0};
   bool in_contact_{false};

@@ -5,18 +5,10 @@
 #include <vector>
 
 #include "ibis/core/geometry.h"
+#include "ibis/core/sensor_specs.h"
 #include "ibis/world/world.h"
 
 namespace ibis::world {
-
-/// The robot's body: a rectangle centred at (x_offset_m, 0) in the body frame, spanning
-/// [0, height_m] above the ground.
-struct Footprint {
-  double length_m{1.3};
-  double width_m{0.85};
-  double height_m{0.95};
-  double x_offset_m{0.0};
-};
 
 struct Contact {
   int kind{0};   ///< 1 box, 2 cylinder, 3 hole (the body's centre is over a pit)
