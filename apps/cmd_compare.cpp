@@ -18,7 +18,7 @@ void addCompareCommand(CLI::App& app, Commands& commands) {
   auto a = std::make_shared<Args>();
   cmd->add_option("experiment", a->experiment, "Experiment file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "Output directory (default results/compare_<experiment name>)");
-  cmd->add_option("--controllers", a->controllers, "Subset of: ibis mrpt_reactive path_tracker(optimum|rrtstar|informed_rrtstar|prmstar|bitstar)");
+  cmd->add_option("--controllers", a->controllers, "Subset of: " + experiment::compareControllerNames());
   cmd->add_option("--iterations", a->iterations, "OMPL planning budget in iterations (reproducible)")->capture_default_str();
   cmd->add_option("--ompl-seed", a->ompl_seed, "OMPL's process-wide seed")->check(CLI::Range(1u, 4294967295u))->capture_default_str();
   cmd->callback([a, &commands] {

@@ -6,6 +6,7 @@
 
 #include "ibis/control/goal_heading.h"
 #include "ibis/control/speed.h"
+#include "ibis/control/sub_behaviour.h"
 #include "ibis/control/weights.h"
 
 namespace ibis::control {
@@ -21,6 +22,11 @@ IbisController::IbisController(const ControllerParams& params, const SensorSuite
       braitenberg_(params.braitenberg, robot_build.rangefinders),
       tank_(params.water_tank),
       detector_(params.detection, robot_build) {
+  const SubBehaviourResources resources{params_, build_, vfh_, braitenberg_};
+  for (Slot slot : kSlots) {
+    const auto j = static_cast<std::size_t>(slot);
+    sub_[j] = SubBehaviourRegistry::instance().make(slot, params_.sub_behaviours[j], resources);
+  }
   IBIS_CHECK(robot_build.body.track_m > 0.0, "track must be > 0");
   IBIS_CHECK(robot_build.rangefinders.size() <= 64, "at most 64 rangefinders (HealthSummary bits)");
   health_.rangefinder_failed.assign(robot_build.rangefinders.size(), false);
@@ -31,8 +37,11 @@ IbisController::IbisController(const ControllerParams& params, const SensorSuite
   teleop_reason_.reserve(64);
 }
 
+IbisController::~IbisController() = default;
+
 void IbisController::reset() {
   vfh_.reset();
+  for (auto& sb : sub_) sb->reset();
   tank_.reset();
   points_.clear();
   memory_.clear();
@@ -162,13 +171,8 @@ void IbisController::rememberHazards(const Pose2& X_WB, double t_s, bool remembe
     if (braitenberg_.hazard(k).kind == HazardKind::Convex) points_.push_back(braitenberg_.hazard(k).point_B);
 }
 
-ControllerOutput IbisController::step(const ControllerInput& in) {
-  ControllerOutput out;
-  const double dt = has_last_t_ && in.t_s > last_t_s_ ? in.t_s - last_t_s_ : 1.0 / params_.control_rate_hz;
-  has_last_t_ = true;
-  last_t_s_ = in.t_s;
-
-  // --- failure detection (paper §3.5) on the delivered readings; the sub-behaviours then see the
+const SensorFrame* IbisController::detectFailures(const ControllerInput& in) {
+  // Failure detection (paper §3.5) on the delivered readings; the sub-behaviours then see the
   // filtered frame. Runs in every mode so the flags stay current.
   const SensorFrame* frame = in.sensors;
   if (params_.detection.enabled && in.sensors != nullptr) {
@@ -176,32 +180,28 @@ ControllerOutput IbisController::step(const ControllerInput& in) {
     frame = &detector_.filtered();
   }
   mergeHealth(in.health);
-  out.health = summarize(health_);
+  return frame;
+}
 
-  const double e = (in.goal_W - in.X_WB_estimate.position()).norm();
-  const double bearing = goalHeadingError(in.X_WB_estimate, in.goal_W);
-  out.goal_distance_m = e;
-  out.goal_heading_error_rad = bearing;
-  out.nearest_obstacle_m = std::numeric_limits<double>::infinity();
-  out.water_tank_level = tank_.level();
-  out.behaviour = tank_.behaviour();
-  out.weights = weights(health_, params_, tank_.behaviour());
-
+bool IbisController::updateMode(const ControllerInput& in, double e_m, ControllerOutput& out) {
   if (in.sensors != nullptr)
     for (const BumperReading& b : in.sensors->bumpers)
       if (b.contact) mode_ = Mode::EmergencyStop;
   if (!latched() && params_.operator_abort_t_s && in.t_s >= *params_.operator_abort_t_s) mode_ = Mode::Aborted;
-  if (!latched() && e <= params_.goal_reach_tolerance_m) mode_ = Mode::GoalReached;
+  if (!latched() && e_m <= params_.goal_reach_tolerance_m) mode_ = Mode::GoalReached;
   out.mode = mode_;
-  if (latched()) return out;  // command 0
+  if (latched()) return true;  // command 0
   if (mode_ == Mode::Teleoperation) {
     out.command = in.operator_command;
-    return out;
+    return true;
   }
+  return false;
+}
 
-  // --- perception: obstacle points in B (scanner obstacle beams, then rangefinder hazards)
+void IbisController::perceive(const ControllerInput& in, const SensorFrame* frame, bool scanner_ok) {
+  // Obstacle points in B: scanner obstacle beams, then the remembered rangefinder hazards, then
+  // this step's convex rangefinder hazards.
   points_.clear();
-  const bool scanner_ok = !health_.scanner_failed;
   static const std::vector<RangeReading> kNoRanges;
   const ScanReading* scan = frame != nullptr ? &frame->scan : nullptr;
   if (scanner_ok && scan != nullptr && !scan->range_m.empty()) {
@@ -215,79 +215,101 @@ ControllerOutput IbisController::step(const ControllerInput& in) {
     }
   }
   braitenberg_.classify(frame != nullptr ? frame->ranges : kNoRanges, excluded_);
-  const std::size_t n_scan = points_.size();
+  n_scan_ = points_.size();
   rememberHazards(in.X_WB_estimate, in.t_s, !scanner_ok);
-  const std::size_t n_vfh = n_scan + memory_.size();  // scanner beams + remembered holes/overhangs
+  n_vfh_ = n_scan_ + memory_.size();  // scanner beams + remembered holes/overhangs
+}
 
-  // --- sub-behaviour 2: speed
-  const SpeedParams& sp = params_.speed;
-  const double v_cap = params_.semiautonomy_speed_max_mps;
-  const double d_obs = nearestInCorridor(points_.data(), points_.size(), sp.corridor_half_width_m);
-  // Proximity from the scanner and the remembered holes/overhangs: the live rangefinder echoes
-  // already slow the robot through sub-behaviour 4's own factor f_4 (counting them twice made the
-  // rangefinder-only robot, scanner failed, crawl and turn into obstacles at a tight radius).
-  const double c_near = nearestClearance(points_.data(), n_vfh, build_.body.halfLength_m(), build_.body.halfWidth_m());
-  const double V = speedLaw(e, d_obs, c_near, v_cap, sp);
-  out.nearest_obstacle_m = d_obs;
-  out.speed_law_mps = V;
-
-  // --- WaterTank: which composite behaviour
-  Situation s;
-  s.obstacle_ahead = d_obs < params_.water_tank.front_blocked_distance_m;
-  s.goal_bearing_rad = bearing;
-  s.goal_bearing_clear = bearingClear(bearing, e, scanner_ok);
-  s.speed_mps = in.speed_mps;
-  if (!scanner_ok) {
-    // The rangefinder-only robot may have stalled beside an obstacle the goal lies behind (a side
-    // echo): the goal bearing then names the wrong side to follow it on. Use the nearest hazard's side.
-    double best = std::numeric_limits<double>::infinity();
-    for (const Vec2& p : points_) {
-      if (p.x() < -build_.body.halfLength_m()) continue;
-      const double c = std::hypot(std::max(0.0, std::fabs(p.x()) - build_.body.halfLength_m()),
-                                  std::max(0.0, std::fabs(p.y()) - build_.body.halfWidth_m()));
-      if (c < best) {
-        best = c;
-        s.obstacle_side = p.y() >= 0.0 ? 1 : -1;
-      }
+int IbisController::nearestHazardSide() const {
+  // The rangefinder-only robot may have stalled beside an obstacle the goal lies behind (a side
+  // echo): the goal bearing then names the wrong side to follow it on. Use the nearest hazard's side.
+  const double hl = build_.body.halfLength_m(), hw = build_.body.halfWidth_m();
+  double best = std::numeric_limits<double>::infinity();
+  int side = 0;
+  for (const Vec2& p : points_) {
+    if (p.x() < -hl) continue;
+    const double c = std::hypot(std::max(0.0, std::fabs(p.x()) - hl), std::max(0.0, std::fabs(p.y()) - hw));
+    if (c < best) {
+      best = c;
+      side = p.y() >= 0.0 ? 1 : -1;
     }
   }
-  const Behaviour beh = tank_.update(e, v_cap * goalSpeedFactor(e, sp), dt, s);
+  return side;
+}
+
+void IbisController::decideBehaviour(const ControllerInput& in, StepContext& ctx, ControllerOutput& out) {
+  Situation s;
+  s.obstacle_ahead = ctx.nearest_obstacle_m < params_.water_tank.front_blocked_distance_m;
+  s.goal_bearing_rad = ctx.goal_bearing_rad;
+  s.goal_bearing_clear = bearingClear(ctx.goal_bearing_rad, ctx.goal_distance_m, ctx.scanner_ok);
+  s.speed_mps = in.speed_mps;
+  if (!ctx.scanner_ok) s.obstacle_side = nearestHazardSide();
+  const Behaviour beh =
+      tank_.update(ctx.goal_distance_m, ctx.v_cap_mps * goalSpeedFactor(ctx.goal_distance_m, params_.speed), ctx.dt_s, s);
   out.behaviour = beh;
   out.water_tank_level = tank_.level();
   out.weights = weights(health_, params_, beh);
-
-  double target = bearing;
+  ctx.behaviour = beh;
+  ctx.target_rad = ctx.goal_bearing_rad;
   if (beh != Behaviour::GoToGoalAvoid)
-    target = followDirection(followSide(beh), points_.data(), points_.size(), params_.follow, sp.corridor_half_width_m)
-                 .direction_rad;
-  else if (!scanner_ok)
-    target = rangefinderTarget(bearing, e);
+    ctx.target_rad = followDirection(followSide(beh), points_.data(), points_.size(), params_.follow,
+                                     params_.speed.corridor_half_width_m)
+                         .direction_rad;
+  else if (!ctx.scanner_ok)
+    ctx.target_rad = rangefinderTarget(ctx.goal_bearing_rad, ctx.goal_distance_m);
+}
 
-  // --- sub-behaviours
-  const double v_share = sp.avoid_speed_share * V;
-  out.sub_behaviour[0] = goalHeadingWheels(target, params_.heading, track_eff_m_);
-  out.sub_behaviour[1] = speedWheels(V, sp);
-  if (scanner_ok) {
-    // The histogram takes the scanner's obstacle beams and the remembered holes and overhangs
-    // (the scanner does not see those), a small certainty grid as in the original VFH.
-    const VfhResult& r = vfh_.updatePoints(points_.data(), n_vfh, target, in.X_WB_estimate.yaw_rad);
-    out.sub_behaviour[2] = vfhWheels(r, v_share, track_eff_m_);
-    out.vfh_direction_rad = r.direction_rad;
-    out.vfh_blocked = r.blocked;
-  }
-  out.sub_behaviour[3] = braitenberg_.wheels(v_share).u;
-
+WheelSpeeds IbisController::weightedSum(const ControllerOutput& out) const {
   double ul = 0.0, ur = 0.0;
   for (std::size_t j = 0; j < 4; ++j) {
     ul += out.weights[j] * out.sub_behaviour[j].left_mps;
     ur += out.weights[j] * out.sub_behaviour[j].right_mps;
   }
+  // Each wheel within the cap, both scaled together so that the turn is kept.
+  const double v_cap = params_.semiautonomy_speed_max_mps;
   const double peak = std::max(std::fabs(ul), std::fabs(ur));
   if (peak > v_cap) {
     ul *= v_cap / peak;
     ur *= v_cap / peak;
   }
-  out.command = {ul, ur};
+  return {ul, ur};
+}
+
+ControllerOutput IbisController::step(const ControllerInput& in) {
+  ControllerOutput out;
+  const double dt = has_last_t_ && in.t_s > last_t_s_ ? in.t_s - last_t_s_ : 1.0 / params_.control_rate_hz;
+  has_last_t_ = true;
+  last_t_s_ = in.t_s;
+
+  const SensorFrame* frame = detectFailures(in);
+  out.health = summarize(health_);
+  const double e = (in.goal_W - in.X_WB_estimate.position()).norm();
+  const double bearing = goalHeadingError(in.X_WB_estimate, in.goal_W);
+  out.goal_distance_m = e;
+  out.goal_heading_error_rad = bearing;
+  out.nearest_obstacle_m = std::numeric_limits<double>::infinity();
+  out.water_tank_level = tank_.level();
+  out.behaviour = tank_.behaviour();
+  out.weights = weights(health_, params_, tank_.behaviour());
+  if (updateMode(in, e, out)) return out;
+
+  const bool scanner_ok = !health_.scanner_failed;
+  perceive(in, frame, scanner_ok);
+  StepContext ctx{in, frame, health_, points_};
+  ctx.n_scan = n_scan_;
+  ctx.n_vfh = n_vfh_;
+  ctx.dt_s = dt;
+  ctx.goal_distance_m = e;
+  ctx.goal_bearing_rad = bearing;
+  ctx.scanner_ok = scanner_ok;
+  ctx.v_cap_mps = params_.semiautonomy_speed_max_mps;
+  ctx.track_eff_m = track_eff_m_;
+  for (auto& sb : sub_) sb->prepare(ctx);  // the speed law V (sub-behaviour 2) before the WaterTank
+  out.nearest_obstacle_m = ctx.nearest_obstacle_m;
+  out.speed_law_mps = ctx.speed_mps;
+  decideBehaviour(in, ctx, out);
+  for (std::size_t j = 0; j < sub_.size(); ++j) out.sub_behaviour[j] = sub_[j]->wheels(ctx, out);
+  out.command = weightedSum(out);
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "ibis/control/sub_behaviour.h"
 #include "ibis/io/yaml.h"
 
 namespace ibis::control {
@@ -194,6 +195,21 @@ void parseDetection(const io::Node& n, DetectionParams& p) {
   p.recovery_valid_samples = static_cast<int>(n.getInt("recovery_valid_samples", p.recovery_valid_samples, 0, 1000000));
 }
 
+void parseSubBehaviours(const io::Node& n, std::array<std::string, 4>& variants) {
+  n.allowKeys({"goal_heading", "speed", "vfh", "braitenberg"});
+  for (Slot slot : kSlots) {
+    const auto j = static_cast<std::size_t>(slot);
+    if (!n.has(toString(slot))) continue;
+    const io::Node v = n.at(toString(slot));
+    variants[j] = v.asString();
+    if (!SubBehaviourRegistry::instance().has(slot, variants[j])) {
+      std::string known;
+      for (const std::string& k : SubBehaviourRegistry::instance().variants(slot)) known += (known.empty() ? "" : ", ") + k;
+      v.fail("unknown " + std::string(toString(slot)) + " variant '" + variants[j] + "'; registered: " + known);
+    }
+  }
+}
+
 // --- writing back
 std::string deg(double rad) { return format::exact(rad2deg(rad)); }
 
@@ -219,7 +235,7 @@ const char* toString(AlphaLaw::Kind k) {
 ControllerParams parseControllerParams(const io::Node& n) {
   n.allowKeys({"control_rate_hz", "semiautonomy_speed_max_mps", "goal_reach_tolerance_m", "track_eff_factor",
                "operator_abort_t_s", "heading", "speed", "vfh", "braitenberg", "weights", "alpha", "water_tank",
-               "follow", "detection"});
+               "follow", "detection", "sub_behaviours"});
   ControllerParams p;
   p.control_rate_hz = positive(n, "control_rate_hz", p.control_rate_hz, 1000.0);
   p.semiautonomy_speed_max_mps = positive(n, "semiautonomy_speed_max_mps", p.semiautonomy_speed_max_mps, 10.0);
@@ -235,6 +251,7 @@ ControllerParams parseControllerParams(const io::Node& n) {
   if (auto c = n.find("water_tank")) parseWaterTank(*c, p.water_tank);
   if (auto c = n.find("follow")) parseFollow(*c, p.follow);
   if (auto c = n.find("detection")) parseDetection(*c, p.detection);
+  if (auto c = n.find("sub_behaviours")) parseSubBehaviours(*c, p.sub_behaviours);
   return p;
 }
 
@@ -345,6 +362,8 @@ std::string toYaml(const ControllerParams& p) {
      << "  startup_timeout_s: " << format::exact(d.startup_timeout_s) << "\n"
      << "  latch_after_out_of_envelope: " << d.latch_after_out_of_envelope << "\n"
      << "  recovery_valid_samples: " << d.recovery_valid_samples << "\n";
+  os << "sub_behaviours:\n";
+  for (Slot slot : kSlots) os << "  " << toString(slot) << ": " << p.sub_behaviours[static_cast<std::size_t>(slot)] << "\n";
   return os.str();
 }
 

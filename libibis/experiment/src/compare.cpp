@@ -6,29 +6,41 @@
 #include <iomanip>
 #include <sstream>
 
+#include "ibis/experiment/controllers.h"
+#include "ibis/io/files.h"
 #include "ibis/planning/clearance.h"
+#include "ibis/planning/ompl_planner.h"
 #include "ibis/planning/visibility_graph.h"
 
 namespace ibis::experiment {
+
+std::string compareControllerNames() {
+  std::string planners;
+  for (const std::string& p : planning::referencePlannerNames()) planners += (planners.empty() ? "" : "|") + p;
+  std::string out;
+  for (const std::string& c : ControllerRegistry::instance().names())
+    out += (out.empty() ? "" : ", ") + (c == "path_tracker" ? "path_tracker(" + planners + ")" : c);
+  return out;
+}
+
 namespace {
 
+/// A controller as compare names it: a registered controller, or "path_tracker(<planner>)".
 BaselineSpec baselineFor(const std::string& name, const ExperimentSpec& spec, std::uint64_t iterations) {
   BaselineSpec b = spec.baseline;
-  if (name == "ibis" || name == "mrpt_reactive") {
-    b.type = name;
-    return b;
-  }
   const std::string prefix = "path_tracker(";
   if (name.rfind(prefix, 0) == 0 && name.back() == ')') {
     b.type = "path_tracker";
     b.planner = name.substr(prefix.size(), name.size() - prefix.size() - 1);
-    b.plan_iterations = b.planner == "optimum" ? 0 : iterations;
-    static const std::vector<std::string> kPlanners = {"optimum", "rrtstar", "informed_rrtstar", "prmstar", "bitstar"};
-    if (std::find(kPlanners.begin(), kPlanners.end(), b.planner) != kPlanners.end()) return b;
+    b.plan_iterations = b.planner == planning::kExactPlannerName ? 0 : iterations;
+    const auto& planners = planning::referencePlannerNames();
+    if (std::find(planners.begin(), planners.end(), b.planner) != planners.end()) return b;
+  } else if (name != "path_tracker" && ControllerRegistry::instance().has(name)) {
+    b.type = name;
+    return b;
   }
   throw ConfigError(Where{"<command line>", 0, "controllers"},
-                    "unknown controller '" + name +
-                        "'; known: ibis, mrpt_reactive, path_tracker(optimum|rrtstar|informed_rrtstar|prmstar|bitstar)");
+                    "unknown controller '" + name + "'; known: " + compareControllerNames());
 }
 
 std::string cell(double v, int prec) {
@@ -70,9 +82,9 @@ std::vector<RunComparison> compareControllers(const ExperimentSpec& spec, const 
     out.push_back(std::move(rc));
   }
   if (!options.out_dir.empty()) {
-    std::filesystem::create_directories(options.out_dir);
-    std::ofstream(options.out_dir + "/compare.md") << formatComparisonMarkdown(spec, out);
-    std::ofstream(options.out_dir + "/compare.csv") << formatComparisonCsv(out);
+    io::createDirectories(options.out_dir);
+    io::writeFileAtomically(options.out_dir + "/compare.md", formatComparisonMarkdown(spec, out));
+    io::writeFileAtomically(options.out_dir + "/compare.csv", formatComparisonCsv(out));
   }
   return out;
 }

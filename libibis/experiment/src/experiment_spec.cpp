@@ -1,12 +1,26 @@
 #include "ibis/experiment/experiment_spec.h"
 
+#include <algorithm>
+
 #include <filesystem>
 #include <set>
 
+#include "ibis/experiment/controllers.h"
 #include "ibis/io/yaml.h"
+#include "ibis/planning/ompl_planner.h"
 
 namespace ibis::experiment {
 namespace {
+
+/// An optional string key that must name one of `names` (a registry's entries).
+std::string choiceOf(const io::Node& n, const std::string& key, const std::string& def,
+                     const std::vector<std::string>& names) {
+  const std::string v = n.getString(key, def);
+  if (std::find(names.begin(), names.end(), v) != names.end()) return v;
+  std::string list;
+  for (const std::string& c : names) list += (list.empty() ? "" : ", ") + c;
+  n.at(key).fail("unknown value '" + v + "'; expected one of: " + list);
+}
 
 std::string requireExistingFile(const io::Node& n) {
   const std::string p = n.resolvePath(n.asString());
@@ -78,9 +92,8 @@ ExperimentSpec loadExperiment(const std::string& path) {
       (std::filesystem::path(s.robot_file).parent_path() / "../baselines/reactive2d-ibis.ini").lexically_normal().string();
   if (const auto b = root.find("baseline")) {
     b->allowKeys({"type", "planner", "margin_m", "plan_time_s", "iterations", "config", "yaw_rate_max_degps"});
-    s.baseline.type = b->getChoice("type", "ibis", {"ibis", "path_tracker", "mrpt_reactive"});
-    s.baseline.planner =
-        b->getChoice("planner", "optimum", {"optimum", "rrtstar", "informed_rrtstar", "prmstar", "bitstar"});
+    s.baseline.type = choiceOf(*b, "type", "ibis", ControllerRegistry::instance().names());
+    s.baseline.planner = choiceOf(*b, "planner", planning::kExactPlannerName, planning::referencePlannerNames());
     s.baseline.margin_m = b->getDouble("margin_m", 0.1, 0.0, 2.0);
     s.baseline.plan_time_s = b->getDouble("plan_time_s", 0.5, 0.001, 600.0);
     s.baseline.plan_iterations = static_cast<std::uint64_t>(b->getInt("iterations", 0, 0, 100000000));

@@ -75,6 +75,7 @@ class SimRobotInterface final : public mrpt::nav::CRobot2NavInterface, public na
   }
 
   [[nodiscard]] WheelSpeeds command() const { return command_; }
+  [[nodiscard]] const WheelSpeeds& commandRef() const { return command_; }
   control::SensorHealth& health() { return health_; }
 
  private:

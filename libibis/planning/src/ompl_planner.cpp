@@ -68,26 +68,39 @@ class ExactMotionValidator : public ob::MotionValidator {
   const InflatedObstacles& obs_;
 };
 
+/// The OMPL planners ibis offers, by name: one row each (name, allocator), in the manner of OMPL's
+/// planner allocators. A planner is added here and nowhere else.
+struct PlannerRow {
+  const char* name;
+  ob::PlannerPtr (*allocate)(const ob::SpaceInformationPtr& si, double range_m);
+};
+const PlannerRow kPlanners[] = {
+    {"rrtstar",
+     [](const ob::SpaceInformationPtr& si, double range_m) -> ob::PlannerPtr {
+       auto r = std::make_shared<og::RRTstar>(si);
+       if (range_m > 0.0) r->setRange(range_m);
+       return r;
+     }},
+    {"informed_rrtstar",
+     [](const ob::SpaceInformationPtr& si, double range_m) -> ob::PlannerPtr {
+       auto r = std::make_shared<og::InformedRRTstar>(si);
+       if (range_m > 0.0) r->setRange(range_m);
+       return r;
+     }},
+    {"prmstar", [](const ob::SpaceInformationPtr& si, double) -> ob::PlannerPtr { return std::make_shared<og::PRMstar>(si); }},
+    {"bitstar", [](const ob::SpaceInformationPtr& si, double) -> ob::PlannerPtr { return std::make_shared<og::BITstar>(si); }},
+};
+
 ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si, double range_m) {
-  ob::PlannerPtr p;
-  if (name == "rrtstar") {
-    auto r = std::make_shared<og::RRTstar>(si);
-    if (range_m > 0.0) r->setRange(range_m);
-    p = r;
-  } else if (name == "informed_rrtstar") {
-    auto r = std::make_shared<og::InformedRRTstar>(si);
-    if (range_m > 0.0) r->setRange(range_m);
-    p = r;
-  } else if (name == "prmstar") {
-    p = std::make_shared<og::PRMstar>(si);
-  } else if (name == "bitstar") {
-    p = std::make_shared<og::BITstar>(si);
-  } else {
-    IBIS_CHECK(false, "unknown OMPL planner '" + name + "'");
+  for (const PlannerRow& row : kPlanners) {
+    if (name != row.name) continue;
+    ob::PlannerPtr p = row.allocate(si, range_m);
+    p->setName(name);  // distinct names in benchmark logs (two RRT* would otherwise collide)
+    g_planner_created = true;
+    return p;
   }
-  p->setName(name);  // distinct names in benchmark logs (two RRT* would otherwise collide)
-  g_planner_created = true;
-  return p;
+  IBIS_CHECK(false, "unknown OMPL planner '" + name + "'");
+  return nullptr;
 }
 
 og::SimpleSetupPtr makeSetup(const InflatedObstacles& obs, const Vec2& start, const Vec2& goal, double resolution) {
@@ -129,7 +142,20 @@ double length(const std::vector<Vec2>& p) {
 }  // namespace
 
 const std::vector<std::string>& omplPlannerNames() {
-  static const std::vector<std::string> names{"rrtstar", "informed_rrtstar", "prmstar", "bitstar"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const PlannerRow& row : kPlanners) v.emplace_back(row.name);
+    return v;
+  }();
+  return names;
+}
+
+const std::vector<std::string>& referencePlannerNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v{kExactPlannerName};
+    for (const std::string& n : omplPlannerNames()) v.push_back(n);
+    return v;
+  }();
   return names;
 }
 

@@ -24,6 +24,8 @@
 /// force are the detected ones OR those forced through input.health; the sub-behaviours see the
 /// detector's filtered frame (out-of-envelope samples dropped) and the weights follow the flags.
 /// step() does not allocate after construction (buffers are sized from the robot build).
+#include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,7 @@
 #include "ibis/control/controller.h"
 #include "ibis/control/failure_detection.h"
 #include "ibis/control/params.h"
+#include "ibis/control/sub_behaviour.h"
 #include "ibis/control/vfh.h"
 #include "ibis/control/wall_follow.h"
 #include "ibis/control/water_tank.h"
@@ -41,6 +44,10 @@ class IbisController {
  public:
   /// robot_build: the robot's known body (footprint, track) and sensor layout.
   IbisController(const ControllerParams& params, const SensorSuiteSpec& robot_build);
+
+  IbisController(const IbisController&) = delete;  // the sub-behaviours refer to its members
+  IbisController& operator=(const IbisController&) = delete;
+  ~IbisController();
 
   ControllerOutput step(const ControllerInput& input);
   /// Back to the initial state (semiautonomy, empty tank, no VFH history, no latched mode).
@@ -77,6 +84,18 @@ class IbisController {
   void rememberHazards(const Pose2& X_WB, double t_s, bool remember_convex);
   /// Goal-heading target for the scanner-failed robot: the free direction nearest the goal bearing.
   [[nodiscard]] double rangefinderTarget(double bearing_rad, double goal_distance_m);
+  /// Failure detection and the flags in force; returns the frame the sub-behaviours see.
+  const SensorFrame* detectFailures(const ControllerInput& in);
+  /// Latched modes and teleoperation; true when they decide this step's command.
+  bool updateMode(const ControllerInput& in, double goal_distance_m, ControllerOutput& out);
+  /// Fills points_ (scanner obstacle beams, remembered and live rangefinder hazards), n_scan_, n_vfh_.
+  void perceive(const ControllerInput& in, const SensorFrame* frame, bool scanner_ok);
+  /// Side (+1 left, -1 right, 0 none) of the nearest obstacle point beside or ahead of the body.
+  [[nodiscard]] int nearestHazardSide() const;
+  /// The WaterTank's composite behaviour, its weights and the target direction of sub-behaviours 1 and 3.
+  void decideBehaviour(const ControllerInput& in, StepContext& ctx, ControllerOutput& out);
+  /// u = sum_j c_j u_j, each wheel within the semiautonomy cap (both scaled together).
+  [[nodiscard]] WheelSpeeds weightedSum(const ControllerOutput& out) const;
 
   struct RememberedHazard {
     Vec2 p_W;
@@ -90,6 +109,8 @@ class IbisController {
   Braitenberg braitenberg_;
   WaterTank tank_;
   std::vector<Vec2> points_;
+  std::size_t n_scan_{0}, n_vfh_{0};
+  std::array<std::unique_ptr<SubBehaviour>, 4> sub_;  ///< slots 1..4 (params.sub_behaviours)
   FailureDetector detector_;
   SensorHealth health_;
   std::vector<bool> excluded_;  ///< rangefinders sub-behaviour 4 skips this step

@@ -196,6 +196,9 @@ struct ControllerParams {
   WaterTankParams water_tank;
   FollowParams follow;
   DetectionParams detection;
+  /// The registered variant in each sub-behaviour slot (goal_heading, speed, vfh, braitenberg;
+  /// control/sub_behaviour.h): "study" is the documented reconstruction.
+  std::array<std::string, 4> sub_behaviours{{"study", "study", "study", "study"}};
 };
 
 /// Parses and validates a controller map (unknown keys, out-of-range values -> ConfigError).

@@ -31,6 +31,10 @@ struct CompareOptions {
   std::string out_dir;                  ///< writes compare.md and compare.csv there when set
 };
 
+/// The controller names compare accepts: the registered controllers, the path tracker as
+/// "path_tracker(<reference planner>)" ("ibis, path_tracker(optimum|rrtstar|...), mrpt_reactive").
+[[nodiscard]] std::string compareControllerNames();
+
 /// Runs the comparison; throws ConfigError for an unknown controller name.
 [[nodiscard]] std::vector<RunComparison> compareControllers(const ExperimentSpec& spec, const CompareOptions& options);
 [[nodiscard]] std::string formatComparisonMarkdown(const ExperimentSpec& spec, const std::vector<RunComparison>& cmp);

@@ -24,6 +24,10 @@ namespace ibis::planning {
 
 /// Planner names accepted by planOmpl: rrtstar, informed_rrtstar, prmstar, bitstar.
 [[nodiscard]] const std::vector<std::string>& omplPlannerNames();
+/// The exact shortest path (visibility_graph.h) as a reference planner.
+inline constexpr const char* kExactPlannerName = "optimum";
+/// Every reference planner: "optimum", then the OMPL planners.
+[[nodiscard]] const std::vector<std::string>& referencePlannerNames();
 [[nodiscard]] bool isOmplPlanner(const std::string& name);
 
 /// Seeds OMPL's process-wide generator (seed >= 1). Returns false (and changes nothing) when it
