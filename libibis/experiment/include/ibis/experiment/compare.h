@@ -24,10 +24,12 @@ struct RunComparison {
 };
 
 struct CompareOptions {
+  /// PRM* is not in the default list: OMPL's PRM* grows its roadmap in time slices (and checks
+  /// for a solution in a second thread), so no iteration budget makes it reproducible. Name it
+  /// with --controllers to include it; its rows then vary from run to run.
   std::vector<std::string> controllers{"ibis", "path_tracker(optimum)", "path_tracker(rrtstar)",
-                                       "path_tracker(informed_rrtstar)", "path_tracker(prmstar)",
-                                       "path_tracker(bitstar)", "mrpt_reactive"};
-  std::uint64_t plan_iterations{5000};  ///< OMPL budget (iterations: reproducible, except PRM*)
+                                       "path_tracker(informed_rrtstar)", "path_tracker(bitstar)", "mrpt_reactive"};
+  std::uint64_t plan_iterations{5000};  ///< OMPL budget in iterations (reproducible; PRM* ignores it)
   std::string out_dir;                  ///< writes compare.md and compare.csv there when set
 };
 
