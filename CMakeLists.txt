@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 option(IBIS_BUILD_TESTS "Build unit tests and benchmarks" ON)
+include(GNUInstallDirs)
 
 # --- third-party libraries (Debian 12 packages, installed by scripts/setup.sh)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -37,6 +38,8 @@ endif()
 
 add_subdirectory(libibis)
 add_subdirectory(apps)
+# The shipped worlds, robots, controllers and experiments, beside the installed library and app.
+install(DIRECTORY maps experiments DESTINATION ${CMAKE_INSTALL_DATADIR}/ibis)
 
 if(IBIS_BUILD_TESTS)
   enable_testing()

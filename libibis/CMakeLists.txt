@@ -35,8 +35,10 @@ function(ibis_module name)
                                                  $<INSTALL_INTERFACE:include>)
   target_link_libraries(ibis_${name} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE})
   target_compile_options(ibis_${name} PRIVATE -Wall -Wextra)
-  set_target_properties(ibis_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  set_property(GLOBAL APPEND PROPERTY IBIS_MODULES ${name})
+  set_target_properties(ibis_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY IBIS_MODULES ibis_${name})
+  install(TARGETS ibis_${name} EXPORT ibisTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
 
 ibis_module(core PUBLIC Eigen3::Eigen)
@@ -65,3 +67,19 @@ target_compile_definitions(ibis_experiment PRIVATE IBIS_VERSION="${PROJECT_VERSI
 ibis_module(sweep PUBLIC ibis_experiment PRIVATE ibis_io)
 ibis_module(calibration PUBLIC ibis_experiment PRIVATE ibis_io Ceres::ceres)
 ibis_module(inputs PUBLIC ibis_core PRIVATE ibis_sweep ibis_experiment ibis_teleop ibis_io)
+
+# ibis::ibis: every module, for downstream projects (find_package(ibis); examples/downstream/).
+get_property(ibis_all_modules GLOBAL PROPERTY IBIS_MODULES)
+add_library(ibis_library INTERFACE)
+add_library(ibis::ibis ALIAS ibis_library)
+target_link_libraries(ibis_library INTERFACE ${ibis_all_modules})
+set_target_properties(ibis_library PROPERTIES EXPORT_NAME ibis)
+install(TARGETS ibis_library EXPORT ibisTargets)
+install(EXPORT ibisTargets NAMESPACE ibis:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ibis)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ibisConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/ibisConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ibis PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ibisConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ibisConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ibisConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ibis)
