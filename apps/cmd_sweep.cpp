@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
-#include "ibis/sweep/sweep.h"
+#include "ibis/sweep/run.h"
 
 namespace ibis::apps {
 

@@ -1,28 +1,18 @@
 #include "ibis/sweep/sweep.h"
 
-#include <poll.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <map>
 #include <sstream>
 
 #include "ibis/core/format.h"
 #include "ibis/core/sensor_registry.h"
-#include "ibis/core/stats.h"
 #include "ibis/faults/fault_spec.h"
-#include "ibis/io/csv.h"
 #include "ibis/io/yaml.h"
 #include "ibis/world/contact.h"
-#include "ibis/experiment/runner.h"
 
 namespace ibis::sweep {
 namespace {
@@ -117,12 +107,6 @@ std::string templateName(const io::Node& t) {
   return params.empty() ? name : name + "(" + params + ")";
 }
 
-std::string joinSet(const std::vector<std::string>& set) {
-  if (set.empty()) return "none";
-  std::string s;
-  for (const auto& x : set) s += (s.empty() ? "" : "+") + x;
-  return s;
-}
 
 }  // namespace
 
@@ -227,7 +211,7 @@ SweepSpec loadSweep(const std::string& path) {
           schedules[{si, ti, oi}] = faults::parseFaults(n, base.robot.sensors);
         } catch (const ConfigError& e) {
           // The synthesized list has no lines of its own: report at the template.
-          throw ConfigError(templates[ti].where(), e.message() + " (failed sensors " + joinSet(sets[si]) +
+          throw ConfigError(templates[ti].where(), e.message() + " (failed sensors " + failureSetName(sets[si]) +
                                                        "; give a per-kind template, e.g. {type: comm_error, radar: {type: off}})");
         }
       }
@@ -254,264 +238,11 @@ SweepSpec loadSweep(const std::string& path) {
   return spec;
 }
 
-// ------------------------------------------------------------------------------ running
-
-namespace {
-
-const std::vector<std::string>& resultColumns() {
-  static const std::vector<std::string> cols = {
-      "episode", "world", "failed_sensors", "n_failed", "fault", "onset_s", "seed",
-      "reached", "E_m2s", "S_mps", "s_m", "T_s", "vmax_mps", "vmean_mps", "collisions", "min_clearance_m",
-      "duration_s", "final_goal_distance_m", "emergency_stop", "aborted", "handovers", "behaviour_switches",
-      "faults_injected", "detected", "missed_detections", "false_alarms", "detection_latency_mean_s"};
-  return cols;
-}
-
-/// A results.csv cell: 9 significant digits, empty for NaN (no value), "inf" for a missed goal.
-std::string num(double v) { return std::isnan(v) ? "" : format::general(v, 9); }
-
-std::string resultRow(const SweepSpec& spec, const Episode& e, const experiment::RunResult& r) {
-  std::ostringstream os;
-  os << e.index << ',' << spec.world_names[e.base] << ',' << joinSet(e.failed_sensors) << ','
-     << e.failed_sensors.size() << ',' << '"' << spec.fault_template_names[e.fault_template] << '"' << ','
-     << num(e.onset_s) << ',' << e.run.seed << ',' << (r.indices.reached ? 1 : 0) << ',' << num(r.indices.E_m2s)
-     << ',' << num(r.indices.S_mps) << ',' << num(r.indices.s_m) << ',' << num(r.indices.T_s) << ','
-     << num(r.indices.vmax_mps) << ',' << num(r.indices.vmean_mps) << ',' << r.collisions << ','
-     << num(r.min_clearance_m) << ',' << num(r.duration_s) << ',' << num(r.final_goal_distance_m) << ','
-     << (r.emergency_stop ? 1 : 0) << ',' << (r.aborted ? 1 : 0) << ',' << r.handovers << ','
-     << r.behaviour_switches << ',' << r.detection.faults_injected << ',' << r.detection.detected << ','
-     << r.detection.missed << ',' << r.detection.false_alarms << ',' << num(r.detection.latency_mean_s);
-  return os.str();
-}
-
-std::string header() {
-  std::string h;
-  for (const auto& c : resultColumns()) h += (h.empty() ? "" : ",") + c;
-  return h;
-}
-
-/// Number of complete rows already in results.csv; a torn last row (an interrupted write) is cut off.
-std::size_t completedRows(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return 0;
-  io::CsvReader reader(in);
-  std::vector<std::string> fields;
-  if (!reader.next(fields) || !reader.complete()) return 0;
-  if (fields != resultColumns())
-    throw ConfigError(Where{file, 1, ""}, "results.csv has other columns than this version of ibis writes; use another --out");
-  std::size_t rows = 0;
-  std::streamoff good_end = reader.endOfLastComplete();
-  while (reader.next(fields) && reader.complete() && fields.size() == resultColumns().size()) {
-    ++rows;
-    good_end = reader.endOfLastComplete();
-  }
-  in.close();
-  std::filesystem::resize_file(file, static_cast<std::uintmax_t>(good_end));
-  return rows;
-}
-
-void drawProgress(std::size_t done, std::size_t total, double elapsed_s, std::size_t done_here) {
-  const int width = 30;
-  const double frac = total ? static_cast<double>(done) / total : 1.0;
-  const int filled = static_cast<int>(frac * width);
-  const double rate = elapsed_s > 0 ? done_here / elapsed_s : 0.0;
-  const double left = rate > 0 ? (total - done) / rate : 0.0;
-  std::fprintf(stderr, "\r[%s%s] %zu/%zu episodes, %.1f/s, %dm%02ds left ", std::string(filled, '=').c_str(),
-               std::string(width - filled, ' ').c_str(), done, total, rate, static_cast<int>(left) / 60,
-               static_cast<int>(left) % 60);
-  std::fflush(stderr);
-}
-
-}  // namespace
-
-SweepReport runSweep(const SweepSpec& spec, const SweepOptions& opt) {
-  namespace fs = std::filesystem;
-  fs::create_directories(opt.out_dir);
-  const std::string results_file = opt.out_dir + "/results.csv";
-  const std::string timings_file = opt.out_dir + "/timings.csv";
-  SweepReport report;
-  report.episodes_total = spec.episodes.size();
-  std::size_t start = 0;
-  if (opt.resume) {
-    start = completedRows(results_file);
-  } else if (fs::exists(results_file)) {
-    fs::remove(results_file);
-  }
-  report.episodes_skipped = start;
-  const bool fresh_results = start == 0;
-  std::ofstream results(results_file, std::ios::app);
-  if (fresh_results) results << header() << '\n' << std::flush;
-  std::ofstream timings(timings_file, opt.resume ? std::ios::app : std::ios::trunc);
-  if (!opt.resume || fs::file_size(timings_file) == 0) timings << "episode,worker,wall_s\n";
-
-  const auto t0 = std::chrono::steady_clock::now();
-  const int jobs = std::max(1, opt.jobs);
-  std::vector<int> fds(jobs, -1);
-  std::vector<pid_t> pids(jobs, -1);
-  for (int w = 0; w < jobs; ++w) {
-    int p[2];
-    if (pipe(p) != 0) throw std::runtime_error("pipe() failed");
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("fork() failed");
-    if (pid == 0) {  // worker: episodes start+w, start+w+jobs, ...
-      close(p[0]);
-      FILE* out = fdopen(p[1], "w");
-      for (std::size_t i = start + w; i < spec.episodes.size(); i += jobs) {
-        const Episode& e = spec.episodes[i];
-        const auto te = std::chrono::steady_clock::now();
-        const experiment::RunResult r = experiment::runOne(spec.bases[e.base], e.run, experiment::RunOutputs{});
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - te).count();
-        std::fprintf(out, "%zu %.6f %s\n", i, wall, resultRow(spec, e, r).c_str());
-        std::fflush(out);
-      }
-      std::fclose(out);
-      _exit(0);
-    }
-    close(p[1]);
-    fds[w] = p[0];
-    pids[w] = pid;
-  }
-
-  // Merge the workers' rows in episode order.
-  std::map<std::size_t, std::string> pending;
-  std::vector<std::string> partial(jobs);
-  std::size_t next = start;
-  int open_pipes = jobs;
-  const bool bar = opt.progress && isatty(STDERR_FILENO);
-  while (open_pipes > 0) {
-    std::vector<pollfd> pfds;
-    std::vector<int> who;
-    for (int w = 0; w < jobs; ++w)
-      if (fds[w] >= 0) pfds.push_back({fds[w], POLLIN, 0}), who.push_back(w);
-    if (poll(pfds.data(), pfds.size(), -1) < 0) continue;
-    for (std::size_t k = 0; k < pfds.size(); ++k) {
-      if (!(pfds[k].revents & (POLLIN | POLLHUP))) continue;
-      const int w = who[k];
-      char buf[65536];
-      const ssize_t n = read(fds[w], buf, sizeof buf);
-      if (n <= 0) {
-        close(fds[w]);
-        fds[w] = -1;
-        --open_pipes;
-        continue;
-      }
-      partial[w].append(buf, static_cast<std::size_t>(n));
-      std::size_t nl;
-      while ((nl = partial[w].find('\n')) != std::string::npos) {
-        const std::string line = partial[w].substr(0, nl);
-        partial[w].erase(0, nl + 1);
-        std::istringstream is(line);
-        std::size_t idx;
-        double wall;
-        is >> idx >> wall;
-        std::string row;
-        std::getline(is, row);
-        if (!row.empty() && row[0] == ' ') row.erase(0, 1);
-        timings << idx << ',' << w << ',' << wall << '\n';
-        pending.emplace(idx, std::move(row));
-      }
-    }
-    while (!pending.empty() && pending.begin()->first == next) {
-      results << pending.begin()->second << '\n';
-      pending.erase(pending.begin());
-      ++next;
-      ++report.episodes_run;
-    }
-    results.flush();
-    if (bar)
-      drawProgress(next, spec.episodes.size(),
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), report.episodes_run);
-  }
-  int failed_workers = 0;
-  for (const pid_t pid : pids) {
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++failed_workers;
-  }
-  if (bar) std::fprintf(stderr, "\n");
-  if (failed_workers > 0 || next != spec.episodes.size())
-    throw std::runtime_error("a sweep worker failed; results.csv holds the " + std::to_string(next) +
-                             " episodes completed in order (rerun with --resume)");
-  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  results.close();
-  std::ofstream(opt.out_dir + "/summary.md") << aggregateResults(results_file, opt.out_dir + "/summary.csv");
-  return report;
-}
-
-// ------------------------------------------------------------------------------ aggregation
-
-std::string aggregateResults(const std::string& results_csv, const std::string& summary_csv) {
-  std::ifstream in(results_csv);
-  std::string line;
-  if (!std::getline(in, line)) return "";
-  const auto cols = io::splitCsvRecord(line);
-  auto col = [&cols](const std::string& name) {
-    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
-  };
-  const std::vector<std::string> factors = {"world", "failed_sensors", "n_failed", "fault", "onset_s"};
-  const std::vector<std::string> metrics = {"E_m2s", "S_mps", "s_m", "T_s", "vmax_mps", "vmean_mps", "min_clearance_m",
-                                           "handovers", "detected", "false_alarms"};
-  // factor -> level -> (episodes, reached, collisions, metric accumulators); levels keep first-seen order
-  struct Level {
-    long episodes{0}, reached{0}, collisions{0};
-    std::vector<stats::MeanCi> m;
-  };
-  std::map<std::string, std::vector<std::pair<std::string, Level>>> table;
-  while (std::getline(in, line)) {
-    const auto f = io::splitCsvRecord(line);
-    if (f.size() != cols.size()) continue;
-    for (const auto& factor : factors) {
-      auto& levels = table[factor];
-      const std::string& value = f[col(factor)];
-      auto it = std::find_if(levels.begin(), levels.end(), [&](const auto& l) { return l.first == value; });
-      if (it == levels.end()) {
-        levels.push_back({value, Level{0, 0, 0, std::vector<stats::MeanCi>(metrics.size())}});
-        it = levels.end() - 1;
-      }
-      Level& L = it->second;
-      ++L.episodes;
-      L.reached += f[col("reached")] == "1";
-      L.collisions += std::stol(f[col("collisions")]) > 0;
-      for (std::size_t k = 0; k < metrics.size(); ++k) {
-        const std::string& v = f[col(metrics[k])];
-        if (v.empty() || v == "inf") continue;  // s and T are infinite when the goal is missed
-        L.m[k].add(std::stod(v));
-      }
-    }
-  }
-  std::ostringstream md;
-  std::ofstream csv(summary_csv);
-  csv << "factor,level,episodes,reached_fraction,collision_fraction";
-  for (const auto& m : metrics) csv << ',' << m << "_mean," << m << "_ci95";
-  csv << '\n';
-  for (const auto& factor : factors) {
-    const auto& levels = table[factor];
-    if (levels.size() < 2 && factor != "failed_sensors") continue;  // a constant factor says nothing
-    md << "\n### by " << factor << "\n\n| " << factor << " | episodes | reached | collided |";
-    for (const auto& m : metrics) md << ' ' << m << " |";
-    md << "\n|---|---:|---:|---:|";
-    for (std::size_t k = 0; k < metrics.size(); ++k) md << "---:|";
-    md << '\n';
-    for (const auto& [value, L] : levels) {
-      md << "| " << value << " | " << L.episodes << " | " << std::fixed << std::setprecision(3)
-         << static_cast<double>(L.reached) / L.episodes << " | " << static_cast<double>(L.collisions) / L.episodes << " |";
-      csv << factor << ",\"" << value << "\"," << L.episodes << ',' << num(static_cast<double>(L.reached) / L.episodes)
-          << ',' << num(static_cast<double>(L.collisions) / L.episodes);
-      for (const auto& acc : L.m) {
-        const double ci = acc.ci95();
-        if (acc.n() == 0)
-          md << " inf";  // no finite value: s and T of runs that all missed the goal
-        else
-          md << ' ' << std::setprecision(3) << acc.mean();
-        if (std::isfinite(ci)) md << " ± " << ci;
-        md << " |";
-        csv << ',' << num(acc.mean()) << ',' << num(ci);
-      }
-      md << '\n';
-      csv << '\n';
-    }
-  }
-  return md.str();
+std::string failureSetName(const std::vector<std::string>& set) {
+  if (set.empty()) return "none";
+  std::string s;
+  for (const auto& x : set) s += (s.empty() ? "" : "+") + x;
+  return s;
 }
 
 }  // namespace ibis::sweep

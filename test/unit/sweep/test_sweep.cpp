@@ -6,7 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "ibis/sweep/sweep.h"
+#include "ibis/sweep/aggregate.h"
+#include "ibis/sweep/run.h"
 
 namespace ibis::sweep {
 using namespace ibis::experiment;

@@ -1,8 +1,8 @@
 #pragma once
-/// Sweeps: one base experiment, factors expanded into episodes (failure sets × fault types ×
-/// onset times × seeds × worlds), run in parallel worker processes, streamed to results.csv in
-/// episode order (byte-identical whatever the number of workers), resumable, with per-factor
-/// aggregate tables (mean and 95 % confidence interval).
+/// Sweep specification: one base experiment, factors expanded into episodes (failure sets ×
+/// fault types × onset times × seeds × worlds). Running them is sweep/run.h (worker processes,
+/// results.csv in episode order, byte-identical whatever the number of workers, resumable);
+/// the tables are sweep/aggregate.h (per-factor mean and 95 % confidence interval).
 ///
 ///   name: single_failures
 ///   experiment: sim1.yaml                 # the base (world, robot, controller, start, goal, Tmax)
@@ -47,26 +47,7 @@ struct SweepSpec {
 /// and validated here, before anything runs; a factor that expands to nothing is an error.
 [[nodiscard]] SweepSpec loadSweep(const std::string& path);
 
-struct SweepOptions {
-  std::string out_dir;
-  int jobs{1};
-  bool resume{false};
-  bool progress{false};  ///< a progress bar on stderr (only when it is a terminal)
-};
-
-struct SweepReport {
-  std::size_t episodes_total{0};
-  std::size_t episodes_run{0};      ///< in this invocation
-  std::size_t episodes_skipped{0};  ///< already in results.csv (--resume)
-  double wall_s{0.0};
-};
-
-/// Runs the sweep into out_dir: results.csv (one row per episode, in episode order),
-/// timings.csv (wall-clock per episode, not part of the results), summary.md and summary.csv
-/// (per factor level: episodes, success rate, mean and 95 % CI of each index).
-SweepReport runSweep(const SweepSpec& spec, const SweepOptions& options);
-
-/// The aggregate tables of an existing results.csv (Markdown); also writes summary.csv beside it.
-std::string aggregateResults(const std::string& results_csv, const std::string& summary_csv);
+/// A failure set as results.csv names it: "none", "FR", "FR+scanner" (sensors in set order).
+[[nodiscard]] std::string failureSetName(const std::vector<std::string>& set);
 
 }  // namespace ibis::sweep
