@@ -87,6 +87,7 @@ void ClosedLoop::controlStep(double t) {
   ++result_.control_steps;
   if (out == nullptr) return;
   if (out->mode == control::Mode::EmergencyStop) emergency_stop_ = true;
+  if (out->mode == control::Mode::GoalReached) controller_at_goal_ = true;
   const double period_s = static_cast<double>(control_every_) * spec_.dt_s;
   for (LoopObserver* o : observers_) o->onControl(*this, *out, t, period_s);
 }
@@ -105,11 +106,16 @@ bool ClosedLoop::step() {
   updateLocalisation();
   ++k_;
   for (LoopObserver* o : observers_) o->onAdvance(*this);
-  // The indices use what the robot knows (the estimate), as the study's controller computed them.
-  if ((estimate().position() - spec_.goal_m).norm() <= spec_.controller.goal_reach_tolerance_m) {
+  // At the goal by the signal the indices use (IndexSource: the estimate, as the controller sees
+  // it, or ground truth).
+  const Vec2 position =
+      spec_.index_source == IndexSource::Truth ? sim_->truth().X_WB.position() : estimate().position();
+  const bool at_rest = sim_->truth().left_wheel_mps == 0.0 && sim_->truth().right_wheel_mps == 0.0;
+  if ((position - spec_.goal_m).norm() <= spec_.controller.goal_reach_tolerance_m) {
     end_ = LoopEnd::GoalReached;
-  } else if (emergency_stop_ && sim_->truth().left_wheel_mps == 0.0 && sim_->truth().right_wheel_mps == 0.0) {
-    // A latched emergency stop with the robot at rest ends the motion for good: the robot stands
+  } else if ((emergency_stop_ || controller_at_goal_) && at_rest) {
+    // A latched emergency stop (or a goal the controller believes reached while the robot is
+    // really short of it) with the robot at rest ends the motion for good: the robot stands
     // still until Tmax. The rest is not simulated; the observers count it (IndexObserver).
     end_ = LoopEnd::StoppedAtRest;
   } else if (k_ >= max_steps_) {

@@ -42,10 +42,12 @@ ReferenceIndices parseReference(const io::Node& ref) {
 
 }  // namespace
 
+const char* toString(IndexSource s) { return s == IndexSource::Truth ? "truth" : "estimate"; }
+
 ExperimentSpec loadExperiment(const std::string& path) {
   const io::Node root = io::Node::loadFile(path);
   root.allowKeys({"name", "description", "world", "robot", "controller", "start", "goal", "t_max_s", "dt_s",
-                  "failure_t_s", "faults", "localisation", "operator", "baseline", "reference", "runs"});
+                  "failure_t_s", "faults", "localisation", "indices", "operator", "baseline", "reference", "runs"});
   ExperimentSpec s;
   s.source_file = path;
   s.name = root.getString("name", std::filesystem::path(path).stem().string());
@@ -101,6 +103,11 @@ ExperimentSpec loadExperiment(const std::string& path) {
     if (const auto c = b->find("config")) s.baseline.mrpt_config_file = requireExistingFile(*c);
   }
   if (const auto loc = root.find("localisation")) s.localisation = localisation::parseLocalisationParams(*loc);
+  if (const auto ix = root.find("indices")) {
+    ix->allowKeys({"source"});
+    s.index_source = ix->getChoice("source", "estimate", {"estimate", "truth"}) == "truth" ? IndexSource::Truth
+                                                                                       : IndexSource::Estimate;
+  }
   if (const auto op = root.find("operator")) {
     s.op.model = teleop::parseOperatorModelSpec(*op, {"start_mode", "abort_t_s"});
     s.op.start_mode = op->getChoice("start_mode", "semiautonomy", {"semiautonomy", "teleoperation"});

@@ -18,13 +18,18 @@ constexpr double kClearanceSearch_m = 5.0;
 
 // ------------------------------------------------------------------------------ indices
 
-IndexObserver::IndexObserver(double dt_s, double failure_t_s, double goal_tolerance_m, double t_max_s)
-    : acc_(dt_s, failure_t_s, goal_tolerance_m, t_max_s), min_clearance_m_(std::numeric_limits<double>::infinity()) {}
+IndexObserver::IndexObserver(double dt_s, double failure_t_s, double goal_tolerance_m, double t_max_s, bool truth)
+    : acc_(dt_s, failure_t_s, goal_tolerance_m, t_max_s),
+      truth_(truth),
+      min_clearance_m_(std::numeric_limits<double>::infinity()) {}
 
 void IndexObserver::onAdvance(const LoopView& view) {
   min_clearance_m_ = std::min(min_clearance_m_, view.bodyClearance_m(kClearanceSearch_m));
-  last_goal_distance_m_ = (view.estimate().position() - view.goal()).norm();
-  acc_.add(metrics::RunSample{view.time_s(), last_goal_distance_m_, std::abs(view.estimatedSpeed_mps())});
+  const bool truth = truth_ && view.truth() != nullptr;
+  const Vec2 position = truth ? view.truth()->X_WB.position() : view.estimate().position();
+  const double speed_mps = truth ? view.truth()->v_mps : view.estimatedSpeed_mps();
+  last_goal_distance_m_ = (position - view.goal()).norm();
+  acc_.add(metrics::RunSample{view.time_s(), last_goal_distance_m_, std::abs(speed_mps)});
 }
 
 void IndexObserver::onEnd(const LoopView& view, const LoopEndInfo& end, RunResult& result) {

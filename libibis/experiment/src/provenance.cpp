@@ -39,6 +39,7 @@ std::string provenanceJson(const ExperimentSpec& spec, const RunSpec& run, const
   j["faults"] = faults::toYaml(run.faults);
   static const char* kOperatorNames[] = {"stop", "script", "drive_on"};
   j["localisation"] = localisation::toString(spec.localisation.mode);
+  j["indices_source"] = toString(spec.index_source);
   j["operator"] = {{"start_mode", spec.op.start_mode},
                    {"model", kOperatorNames[static_cast<int>(spec.op.model.kind)]},
                    {"teleop_file", spec.op.model.teleop_file},

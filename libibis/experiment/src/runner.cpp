@@ -52,7 +52,8 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
   ClosedLoop loop(spec, run, result, ptgCacheDir());
 
   const auto& det = spec.controller.detection;
-  IndexObserver indices(spec.dt_s, failureTime(spec, run), spec.controller.goal_reach_tolerance_m, spec.t_max_s);
+  IndexObserver indices(spec.dt_s, failureTime(spec, run), spec.controller.goal_reach_tolerance_m, spec.t_max_s,
+                        spec.index_source == IndexSource::Truth);
   ModeObserver modes;
   DetectionObserver detection(run.faults, spec.robot.sensors,
                               faults::DetectorThresholds{det.silence_timeout_periods, det.silence_margin_s,
@@ -81,7 +82,9 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
   result.collisions = loop.simulation().collisions();
   result.duration_s = end.why == LoopEnd::StoppedAtRest ? static_cast<double>(end.max_steps) * end.dt_s
                                                        : loop.time_s();
-  result.final_goal_distance_m = (loop.estimate().position() - spec.goal_m).norm();
+  const Vec2 final_position = spec.index_source == IndexSource::Truth ? loop.truth()->X_WB.position()
+                                                                       : loop.estimate().position();
+  result.final_goal_distance_m = (final_position - spec.goal_m).norm();
   if (!outputs.dir.empty()) {
     io::writeFileAtomically(outputs.dir + "/summary.json", summaryJson(result) + "\n");
     io::writeFileAtomically(outputs.dir + "/provenance.json", provenanceJson(spec, run, outputs.command_line) + "\n");

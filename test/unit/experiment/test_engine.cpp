@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "ibis/control/sub_behaviour.h"
@@ -159,6 +163,56 @@ TEST(SubBehaviourRegistry, UnknownVariantIsAnErrorAtItsLine) {
     EXPECT_NE(m.find("sub_behaviours.vfh"), std::string::npos) << m;
     EXPECT_NE(m.find("study"), std::string::npos) << m;  // the registered ones are listed
   }
+}
+
+}  // namespace
+}  // namespace ibis::experiment
+
+namespace ibis::experiment {
+namespace {
+
+/// Path length of the true positions in a run's time series (x_m, y_m columns).
+double truePathLength(const std::string& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  double len = 0.0, px = 0.0, py = 0.0;
+  bool first = true;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string t, x, y;
+    std::getline(ss, t, ',');
+    std::getline(ss, x, ',');
+    std::getline(ss, y, ',');
+    const double X = std::stod(x), Y = std::stod(y);
+    if (!first) len += std::hypot(X - px, Y - py);
+    px = X, py = Y, first = false;
+  }
+  return len;
+}
+
+TEST(IndexSource, TruthIndicesFollowTheRealRobotAndTheEstimateCarriesTheEncoderBias) {
+  ExperimentSpec spec = loadExperiment(sourcePath("experiments/paper/sim1.yaml"));
+  char dir_template[] = "/tmp/ibis_index_source_XXXXXX";
+  ASSERT_NE(::mkdtemp(dir_template), nullptr);
+  const std::string dir = dir_template;
+  RunOutputs out;
+  out.dir = dir + "/truth";
+  spec.index_source = IndexSource::Truth;
+  const RunResult truth = runOne(spec, spec.runs.at(0), out);
+  spec.index_source = IndexSource::Estimate;
+  const RunResult est = runOne(spec, spec.runs.at(0), RunOutputs{});
+  ASSERT_TRUE(truth.indices.reached);
+  ASSERT_TRUE(est.indices.reached);
+  // s is the integral of the speed: from ground truth it is the distance really driven (the time
+  // series samples the true pose every control step, 5 cm apart at most: within 0.5 %) ...
+  const double driven = truePathLength(out.dir + "/timeseries.csv");
+  EXPECT_NEAR(truth.indices.s_m / driven, 1.0, 0.005);
+  // ... while the estimate's speed comes through the encoders, which over-read by their 1 % scale
+  // error (experiments/robots/ibis.yaml: encoder_scale_error 0.01) until the EKF has learnt it.
+  EXPECT_GT(est.indices.s_m, truth.indices.s_m);
+  EXPECT_LT(est.indices.s_m / truth.indices.s_m, 1.02);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

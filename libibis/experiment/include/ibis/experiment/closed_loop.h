@@ -140,6 +140,7 @@ class ClosedLoop final : public LoopView {
   long max_steps_{0};
   long k_{0};
   bool emergency_stop_{false};  ///< the controller latched an emergency stop
+  bool controller_at_goal_{false};  ///< the controller latched GoalReached (by its own estimate)
   LoopEnd end_{LoopEnd::Running};
 };
 

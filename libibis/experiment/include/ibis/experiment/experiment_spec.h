@@ -12,6 +12,7 @@
 ///   dt_s: 0.01                             # simulation step (physics; sensors and controller run at their own rates)
 ///   faults: [{sensor: FR, type: comm_error, onset_s: 1.0}]   # optional, for every run (ibis/faults/fault_spec.h)
 ///   localisation: {mode: ekf}             # ekf (default: GPS/INS EKF) | ideal (ground truth), see localisation/gps_ins_ekf.h
+///   indices: {source: estimate}           # estimate (default) | truth: the signals of the six indices (IndexSource)
 ///   baseline: {type: path_tracker, planner: optimum}   # optional: drive a baseline instead of IBIS
 ///   operator: {start_mode: semiautonomy, model: script, teleop_file: drive.csv, abort_t_s: 60}   # all optional
 ///   reference: {source: "Table 1", E_m2s: 8533, S_mps: 0.284, s_m: 28.2, T_s: 38.8, vmax_mps: 1.34, vmean_mps: 0.726}
@@ -66,6 +67,14 @@ struct BaselineSpec {
   }
 };
 
+/// Which signals the study's indices are computed from. The study speaks of the robot's distance
+/// to the goal and its speed; ibis offers both readings of that:
+///  - estimate: what the robot knows (the localiser's pose and speed), as its controller sees them;
+///  - truth: the simulated robot's real distance and speed (ground truth).
+/// The run ends at the goal by the same signal (the controller always stops by its own estimate).
+enum class IndexSource { Estimate, Truth };
+[[nodiscard]] const char* toString(IndexSource s);
+
 struct ExperimentSpec {
   std::string name;
   std::string source_file;
@@ -82,6 +91,7 @@ struct ExperimentSpec {
   std::vector<faults::FaultSpec> faults;  ///< `faults:` of the experiment (every run gets them)
   OperatorSpec op;
   localisation::LocalisationParams localisation;
+  IndexSource index_source{IndexSource::Estimate};  ///< `indices: {source: estimate | truth}`
   BaselineSpec baseline;
   std::optional<ReferenceIndices> reference;
   std::vector<RunSpec> runs;

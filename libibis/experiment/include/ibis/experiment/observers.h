@@ -28,13 +28,15 @@ namespace ibis::experiment {
 
 class IndexObserver final : public LoopObserver {
  public:
-  /// failure_t_s: start of the vmax window; t_max_s: the study's Tmax.
-  IndexObserver(double dt_s, double failure_t_s, double goal_tolerance_m, double t_max_s);
+  /// failure_t_s: start of the vmax window; t_max_s: the study's Tmax; truth: the indices from
+  /// ground truth (distance, speed) instead of the localiser's estimate (IndexSource).
+  IndexObserver(double dt_s, double failure_t_s, double goal_tolerance_m, double t_max_s, bool truth = false);
   void onAdvance(const LoopView& view) override;
   void onEnd(const LoopView& view, const LoopEndInfo& end, RunResult& result) override;
 
  private:
   metrics::IndexAccumulator acc_;
+  bool truth_;
   double last_goal_distance_m_{0.0};
   double min_clearance_m_;
 };
