@@ -1,5 +1,7 @@
-// ibis plan WORLD [--planner NAME...] [--time S | --iterations N] [--seed N] [--out DIR] [--benchmark RUNS]
+// ibis plan WORLD [--planner NAME...] [--time S] [--iterations N] [--seed N] [--out DIR] [--benchmark RUNS]
 // The exact optimum (visibility graph) and OMPL reference planners for the disc clearance model.
+// --time bounds the whole command; --iterations bounds each planner's work instead (reproducible).
+#include <chrono>
 #include <iostream>
 
 #include "commands.h"
@@ -25,7 +27,9 @@ void addPlanCommand(CLI::App& app, Commands& commands) {
   cmd->add_option("world", a->world, "World file (maps/*.yaml)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--planner", a->planners, "OMPL planners (default: all)")
       ->check(CLI::IsMember(planning::omplPlannerNames()));
-  cmd->add_option("--time", a->time_s, "Planning time per planner [s]")->check(CLI::Range(0.001, 3600.0))->capture_default_str();
+  cmd->add_option("--time", a->time_s,
+                  "Time budget of the whole command [s]: loading, the exact search, then the planners, which share what is left")
+      ->check(CLI::Range(0.001, 3600.0))->capture_default_str();
   cmd->add_option("--iterations", a->iterations, "Stop each planner after N iterations instead of --time (reproducible with --seed; not PRM*)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000000}));
   cmd->add_option("--seed", a->seed, "OMPL seed (set once, before any planner exists)")
@@ -38,6 +42,7 @@ void addPlanCommand(CLI::App& app, Commands& commands) {
       ->check(CLI::Range(0.0, 5.0))->capture_default_str();
   cmd->callback([a, &commands] {
     commands.selected = [a] {
+      const auto t0 = std::chrono::steady_clock::now();
       planning::seedOmpl(a->seed);  // first: OMPL takes a seed only before any planner exists
       if (a->benchmark_runs > 0 && a->out.empty()) {
         std::cerr << "error: plan: --benchmark needs --out DIR\n";
@@ -52,6 +57,8 @@ void addPlanCommand(CLI::App& app, Commands& commands) {
       rq.robot_height_m = robot.platform.height_m;
       rq.planners = a->planners.empty() ? planning::omplPlannerNames() : a->planners;
       rq.options.time_s = a->time_s;
+      // What loading took comes off the budget; a 2 % reserve covers writing the outputs.
+      rq.time_budget_s = 0.98 * a->time_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       rq.options.iterations = a->iterations;
       rq.benchmark_runs = a->benchmark_runs;
       rq.seed = a->seed;
@@ -59,6 +66,13 @@ void addPlanCommand(CLI::App& app, Commands& commands) {
       const planning::PlanReport rep = planning::runPlanComparison(w, rq);
       std::cout << planning::formatPlanTable(rep);
       if (!a->out.empty()) std::cout << "results in " << a->out << "/\n";
+      if (!rep.optimum && rep.optimum_timed_out) {
+        bool any = false;
+        for (const auto& r : rep.results) any = any || r.solved;
+        if (any) return 0;
+        std::cerr << "plan: no path found within --time " << a->time_s << " s (the exact search did not finish)\n";
+        return 1;
+      }
       if (!rep.optimum) {
         std::cerr << "plan: no collision-free path from the start to the goal for a robot disc of radius "
                   << rq.radius_m << " m\n";

@@ -1,6 +1,7 @@
 // Planning on the paper world (maps/paper.yaml, footprint 1.3 x 0.85 m: disc radius 0.777 m):
 //  - BM_ExactOptimum_Paper: the exact shortest path (visibility graph, target < 10 ms), including
-//    the obstacle inflation; BM_ExactOptimum_Random: a 30 x 20 m world with 8 boxes, 6 cylinders.
+//    the obstacle inflation; BM_ExactOptimum_Random: a 30 x 20 m world with 8 boxes, 6 cylinders;
+//    BM_ExactOptimum_Field1000: test/data/worlds/field1000.yaml (target <= 1 s).
 //  - BM_TimeToGap/<planner>/<per mille>: OMPL's solve() time until its best path is within 5 %
 //    (50) or 1 % (10) of the exact optimum (cost threshold, no simplification), one solve per
 //    repetition, manual time = solve() time; "failed" counts runs that missed it within 10 s.
@@ -40,6 +41,25 @@ void BM_ExactOptimum_Paper(benchmark::State& state) {
   state.counters["length_m"] = len;
 }
 BENCHMARK(BM_ExactOptimum_Paper)->Unit(benchmark::kMicrosecond);
+
+// The 1,000-obstacle field (200 x 200 m, start (0, 0), goal (60, 40)): the lazy search builds the
+// tangents of the circles it reaches and tests only the edges it pops (target <= 1 s).
+void BM_ExactOptimum_Field1000(benchmark::State& state) {
+  static const world::World w = world::loadWorld(kSrc + "/test/data/worlds/field1000.yaml");
+  double len = 0.0, segments = 0.0, tangents = 0.0;
+  for (auto _ : state) {
+    const auto p = planning::exactShortestPath(w, w.start.position(), w.goal_m, radius());
+    if (!p) state.SkipWithError("no path");
+    len = p ? p->length_m : 0.0;
+    segments = p ? static_cast<double>(p->segments_checked) : 0.0;
+    tangents = p ? static_cast<double>(p->tangents) : 0.0;
+    benchmark::DoNotOptimize(len);
+  }
+  state.counters["length_m"] = len;
+  state.counters["segments_checked"] = segments;
+  state.counters["tangents_built"] = tangents;
+}
+BENCHMARK(BM_ExactOptimum_Field1000)->Unit(benchmark::kMillisecond);
 
 world::World randomWorld() {
   Rng rng(1);

@@ -8,7 +8,7 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 R=(--robot "$SRC/experiments/robots/ibis.yaml")
 
-"$IBIS" plan "$SRC/maps/paper.yaml" "${R[@]}" --time 0.2 --out "$tmp/a" > "$tmp/a.txt" 2>&1; rc=$?
+"$IBIS" plan "$SRC/maps/paper.yaml" "${R[@]}" --time 1 --out "$tmp/a" > "$tmp/a.txt" 2>&1; rc=$?
 [ $rc -eq 0 ] || { cat "$tmp/a.txt"; fail "plan exit $rc"; }
 for f in optimum rrtstar informed_rrtstar prmstar bitstar; do
   [ -s "$tmp/a/$f.csv" ] || fail "no $f.csv"
@@ -33,6 +33,9 @@ for name in ["rrtstar", "informed_rrtstar", "prmstar", "bitstar"]:
     assert abs(p["gap_to_optimum"] - (p["length_m"] / opt - 1)) < 1e-9, name
     assert 0 <= p["gap_to_optimum"] < 0.15, (name, p["gap_to_optimum"])
     assert p["time_s"] > 0
+# --time 1 bounds the whole command: the planners share what the exact search left (< 1 s).
+assert j["time_budget_s"] < 1.0 and not j["optimum_timed_out"]
+assert sum(p["time_s"] for p in j["planners"].values()) < j["time_budget_s"], j
 PY
 
 # Same seed and iteration budget: byte-identical paths; another seed: a different RRT* path.
@@ -63,6 +66,18 @@ YAML
 "$IBIS" plan "$tmp/closed.yaml" "${R[@]}" --planner rrtstar --time 0.05 --out "$tmp/c" > "$tmp/c.txt" 2>&1; rc=$?
 [ $rc -eq 1 ] || { cat "$tmp/c.txt"; fail "enclosed goal must exit 1 (got $rc)"; }
 python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['optimum_length_m'] is None and not j['planners']['rrtstar']['solved']" "$tmp/c/plan.json" || fail "closed plan.json"
+
+# --time bounds the whole command, the exact search included: the 1,000-obstacle field's optimum
+# takes milliseconds; with a budget already spent on loading it is reported as timed out and,
+# with no planner solution either, the exit code is 1 with a message naming --time.
+F="$SRC/test/data/worlds/field1000.yaml"
+"$IBIS" plan "$F" "${R[@]}" --planner rrtstar --time 2 --out "$tmp/f" > "$tmp/f.txt" 2>&1 || { cat "$tmp/f.txt"; fail "field1000 plan"; }
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert 72.1 < j['optimum_length_m'] < 76 and not j['optimum_timed_out'], j" "$tmp/f/plan.json" || fail "field1000 optimum"
+"$IBIS" plan "$F" "${R[@]}" --planner rrtstar --time 0.001 --out "$tmp/t" > "$tmp/t.txt" 2>&1; rc=$?
+[ $rc -eq 1 ] || { cat "$tmp/t.txt"; fail "a spent --time budget must exit 1 (got $rc)"; }
+grep -q "within --time" "$tmp/t.txt" || fail "time-out message"
+grep -q "optimum (exact) *timeout" "$tmp/t.txt" || fail "time-out row"
+python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['optimum_timed_out'] and j['optimum_length_m'] is None" "$tmp/t/plan.json" || fail "timed-out plan.json"
 
 # OMPL benchmark log -> Planner Arena database.
 "$IBIS" plan "$SRC/maps/paper.yaml" "${R[@]}" --planner rrtstar bitstar --time 0.1 --benchmark 2 --out "$tmp/b" > /dev/null 2>&1 || fail "benchmark run"

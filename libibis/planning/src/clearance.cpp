@@ -133,9 +133,11 @@ bool insideBounds(const world::Bounds& b, const Vec2& p) {
 
 }  // namespace
 
-InflatedObstacles::InflatedObstacles(const world::World& world, double radius_m, double robot_height_m)
+InflatedObstacles::InflatedObstacles(const world::World& world, double radius_m, double robot_height_m,
+                                     double index_cell_m)
     : radius_m_(radius_m), world_bounds_(world.bounds) {
   IBIS_CHECK(radius_m >= 0.0, "negative robot radius");
+  IBIS_CHECK(index_cell_m >= 0.0, "negative index cell size");
   free_bounds_ = {world.bounds.x_min_m + radius_m, world.bounds.x_max_m - radius_m, world.bounds.y_min_m + radius_m,
                   world.bounds.y_max_m - radius_m};
   // Same height rule as world::ContactChecker: the z range overlaps [0, height] (touching counts).
@@ -148,6 +150,23 @@ InflatedObstacles::InflatedObstacles(const world::World& world, double radius_m,
   for (const auto& h : world.holes) rects_.push_back(rect(h.name, h.centre_m, h.size_m, h.yaw_rad));
   for (const auto& c : world.cylinders)
     if (relevant(c.z_min_m, c.height_m)) discs_.push_back(Disc{c.name, c.centre_m, c.radius_m + radius_m});
+  if (index_cell_m <= 0.0) return;
+
+  // Each obstacle is gridded by the box of everything within r of it, grown by a margin far above
+  // rounding (a query point that a test could reject lies inside that box, a cell or two away at
+  // most from where floating point puts it).
+  constexpr double kMargin_m = 1e-6;
+  for (const Rect& r : rects_) {
+    const double ex = std::abs(r.c) * r.hx + std::abs(r.s) * r.hy + radius_m + kMargin_m;
+    const double ey = std::abs(r.s) * r.hx + std::abs(r.c) * r.hy + radius_m + kMargin_m;
+    boxes_.push_back({r.centre_m.x() - ex, r.centre_m.x() + ex, r.centre_m.y() - ey, r.centre_m.y() + ey});
+  }
+  for (const Disc& d : discs_) {
+    const double e = d.radius_m + kMargin_m;
+    boxes_.push_back({d.centre_m.x() - e, d.centre_m.x() + e, d.centre_m.y() - e, d.centre_m.y() + e});
+  }
+  index_ = world::GridIndex(world.bounds, index_cell_m, boxes_);
+  indexed_ = true;
 }
 
 double InflatedObstacles::clearance(const Vec2& p) const {
@@ -157,18 +176,80 @@ double InflatedObstacles::clearance(const Vec2& p) const {
   return d;
 }
 
+// The three blocking tests, one obstacle each: the same expressions as clearance(), so that the
+// indexed tests and the brute-force ones agree bit for bit.
+bool InflatedObstacles::pointBlockedBy(std::uint32_t id, const Vec2& p) const {
+  if (id < rects_.size()) {
+    const Rect& r = rects_[id];
+    return localBoxDistance(r.hx, r.hy, toLocal(r, p)) - radius_m_ < -kTouchTolerance_m;
+  }
+  const Disc& c = discs_[id - rects_.size()];
+  return (p - c.centre_m).norm() - c.radius_m < -kTouchTolerance_m;
+}
+
+bool InflatedObstacles::segmentBlockedBy(std::uint32_t id, const Vec2& a, const Vec2& b) const {
+  if (id < rects_.size()) return segmentRectDistance(rects_[id], a, b) < radius_m_ - kTouchTolerance_m;
+  const Disc& c = discs_[id - rects_.size()];
+  return pointSegmentDistance(c.centre_m, a, b) < c.radius_m - kTouchTolerance_m;
+}
+
+bool InflatedObstacles::arcBlockedBy(std::uint32_t id, const Vec2& c, double rho, double a0, double sweep,
+                                     int skip_disc) const {
+  if (id < rects_.size()) return arcRectDistance(rects_[id], c, rho, a0, sweep) < radius_m_ - kTouchTolerance_m;
+  const std::size_t i = id - rects_.size();
+  if (static_cast<int>(i) == skip_disc) return false;
+  return arcPointDistance(discs_[i].centre_m, c, rho, a0, sweep) < discs_[i].radius_m - kTouchTolerance_m;
+}
+
+bool InflatedObstacles::insideInflatedRect(std::size_t rect, const Vec2& p) const {
+  const Rect& r = rects_[rect];
+  // segmentRectDistance is at most this end-point distance (the same expression), so a segment
+  // from p is rejected by segmentFree whenever this holds.
+  return localBoxDistance(r.hx, r.hy, toLocal(r, p)) < radius_m_ - kTouchTolerance_m;
+}
+
 bool InflatedObstacles::pointFree(const Vec2& p) const {
-  return insideBounds(free_bounds_, p) && clearance(p) >= -kTouchTolerance_m;
+  if (!insideBounds(free_bounds_, p)) return false;
+  if (!indexed_) return clearance(p) >= -kTouchTolerance_m;
+  for (std::uint32_t id : index_.outside())
+    if (pointBlockedBy(id, p)) return false;
+  const long long cell = index_.cellAt(p.x(), p.y());
+  if (cell < 0) return true;
+  for (const std::uint32_t* q = index_.begin(cell); q != index_.end(cell); ++q)
+    if (pointBlockedBy(*q, p)) return false;
+  return true;
 }
 
 bool InflatedObstacles::segmentFree(const Vec2& a, const Vec2& b) const {
   if (!insideBounds(free_bounds_, a) || !insideBounds(free_bounds_, b)) return false;  // the bounds are convex
-  const double need = radius_m_ - kTouchTolerance_m;
-  for (const Rect& r : rects_)
-    if (segmentRectDistance(r, a, b) < need) return false;
-  for (const Disc& c : discs_)
-    if (pointSegmentDistance(c.centre_m, a, b) < c.radius_m - kTouchTolerance_m) return false;
-  return true;
+  const auto n = static_cast<std::uint32_t>(rects_.size() + discs_.size());
+  if (!indexed_) {
+    for (std::uint32_t id = 0; id < n; ++id)
+      if (segmentBlockedBy(id, a, b)) return false;
+    return true;
+  }
+  for (std::uint32_t id : index_.outside())
+    if (segmentBlockedBy(id, a, b)) return false;
+  // The cells along the segment, nearest first; an obstacle listed by the previous cell too has
+  // been tested already (both lists are sorted by id).
+  bool free = true;
+  const std::uint32_t *prev_b = nullptr, *prev_e = nullptr;
+  const Vec2 d = b - a;
+  index_.walkLine(a.x(), a.y(), d.x(), d.y(), 0.0, 1.0, [&](std::size_t cell, double) {
+    const std::uint32_t* pb = prev_b;
+    for (const std::uint32_t* q = index_.begin(cell); q != index_.end(cell); ++q) {
+      while (pb != prev_e && *pb < *q) ++pb;
+      if (pb != prev_e && *pb == *q) continue;
+      if (segmentBlockedBy(*q, a, b)) {
+        free = false;
+        return false;
+      }
+    }
+    prev_b = index_.begin(cell);
+    prev_e = index_.end(cell);
+    return true;
+  });
+  return free;
 }
 
 bool InflatedObstacles::arcFree(const Vec2& c, double rho, double a0, double sweep, int skip_disc) const {
@@ -179,14 +260,32 @@ bool InflatedObstacles::arcFree(const Vec2& c, double rho, double a0, double swe
     const double th = 0.5 * kPi * k;
     if (angleInSweep(th, a0, sweep) && !insideBounds(free_bounds_, at(th))) return false;
   }
-  const double need = radius_m_ - kTouchTolerance_m;
-  for (const Rect& r : rects_)
-    if (arcRectDistance(r, c, rho, a0, sweep) < need) return false;
-  for (std::size_t i = 0; i < discs_.size(); ++i) {
-    if (static_cast<int>(i) == skip_disc) continue;
-    if (arcPointDistance(discs_[i].centre_m, c, rho, a0, sweep) < discs_[i].radius_m - kTouchTolerance_m) return false;
+  const auto n = static_cast<std::uint32_t>(rects_.size() + discs_.size());
+  if (!indexed_) {
+    for (std::uint32_t id = 0; id < n; ++id)
+      if (arcBlockedBy(id, c, rho, a0, sweep, skip_disc)) return false;
+    return true;
   }
-  return true;
+  for (std::uint32_t id : index_.outside())
+    if (arcBlockedBy(id, c, rho, a0, sweep, skip_disc)) return false;
+  // The cells of the circle's box; an obstacle is tested in the first of them that lists it.
+  const int nx = index_.nx(), ny = index_.ny();
+  const int qx0 = std::max(index_.column(c.x() - rho, -1, nx), 0), qy0 = std::max(index_.row(c.y() - rho, -1, ny), 0);
+  bool free = true;
+  index_.forCellsInBox(c.x() - rho, c.x() + rho, c.y() - rho, c.y() + rho, [&](std::size_t cell) {
+    if (!free) return;
+    const int ix = static_cast<int>(cell % nx), iy = static_cast<int>(cell / nx);
+    for (const std::uint32_t* q = index_.begin(cell); q != index_.end(cell); ++q) {
+      const world::Aabb& bx = boxes_[*q];
+      if (std::max(index_.column(bx.x_min_m, 0, nx - 1), qx0) != ix || std::max(index_.row(bx.y_min_m, 0, ny - 1), qy0) != iy)
+        continue;
+      if (arcBlockedBy(*q, c, rho, a0, sweep, skip_disc)) {
+        free = false;
+        return;
+      }
+    }
+  });
+  return free;
 }
 
 bool InflatedObstacles::touchesBounds() const {

@@ -47,7 +47,8 @@ void writeOutputs(PlanReport& rep) {
   j["optimum_provably_optimal"] = rep.optimum ? Json(rep.optimum->provably_optimal) : Json(nullptr);
   j["optimum_time_s"] = rep.optimum_time_s;
   j["seed"] = rq.seed;
-  j["time_budget_s"] = rq.options.iterations ? Json(nullptr) : Json(rq.options.time_s);
+  j["time_budget_s"] = std::isfinite(rq.time_budget_s) ? Json(rq.time_budget_s) : Json(nullptr);
+  j["optimum_timed_out"] = rep.optimum_timed_out;
   j["iterations"] = rq.options.iterations ? Json(*rq.options.iterations) : Json(nullptr);
   Json planners = Json::object();
   for (const PlanResult& r : rep.results) {
@@ -89,12 +90,22 @@ PlanReport runPlanComparison(const world::World& world, const PlanRequest& reque
   const InflatedObstacles obs(world, request.radius_m, request.robot_height_m);
 
   const auto t0 = std::chrono::steady_clock::now();
-  rep.optimum = exactShortestPath(obs, request.start, request.goal);
+  auto left_s = [&] {
+    return request.time_budget_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  ExactPathOptions eo;
+  eo.time_limit_s = request.time_budget_s;
+  ExactSearch exact = searchExactShortestPath(obs, request.start, request.goal, eo);
+  rep.optimum = std::move(exact.path);
+  rep.optimum_timed_out = exact.timed_out;
   rep.optimum_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  for (const std::string& name : request.planners) {
+  const bool budgeted = std::isfinite(request.time_budget_s) && !request.options.iterations;
+  for (std::size_t k = 0; k < request.planners.size(); ++k) {
     PlannerOptions o = request.options;
-    o.planner = name;
+    o.planner = request.planners[k];
+    // An equal share of what is left; 90 % of it for solve(), the rest for simplification.
+    if (budgeted) o.time_s = std::max(0.9 * left_s() / static_cast<double>(request.planners.size() - k), 1e-4);
     rep.results.push_back(planOmpl(obs, request.start, request.goal, o));
   }
   if (request.benchmark_runs > 0 && !request.out_dir.empty() && !request.planners.empty()) {
@@ -102,7 +113,8 @@ PlanReport runPlanComparison(const world::World& world, const PlanRequest& reque
     std::filesystem::create_directories(request.out_dir, ec);
     BenchmarkOptions b;
     b.planners = request.planners;
-    b.time_s = request.options.time_s;
+    b.time_s = std::isfinite(request.time_budget_s) ? request.time_budget_s / static_cast<double>(request.planners.size())
+                                                    : request.options.time_s;
     b.runs = request.benchmark_runs;
     b.experiment_name = world.name.empty() ? "ibis" : world.name;
     if (rep.optimum) b.parameters.emplace_back("optimum_length_m", rep.optimum->length_m);
@@ -122,7 +134,8 @@ std::string formatPlanTable(const PlanReport& rep) {
     << (rep.request.goal - rep.request.start).norm() << " m, robot disc radius " << rep.request.radius_m << " m\n";
   s << std::left << std::setw(18) << "planner" << std::right << std::setw(8) << "solved" << std::setw(12) << "length_m"
     << std::setw(10) << "gap_%" << std::setw(11) << "time_s" << '\n';
-  s << std::left << std::setw(18) << "optimum (exact)" << std::right << std::setw(8) << (rep.optimum ? "yes" : "no");
+  s << std::left << std::setw(18) << "optimum (exact)" << std::right << std::setw(8)
+    << (rep.optimum ? "yes" : rep.optimum_timed_out ? "timeout" : "no");
   if (rep.optimum) {
     s << std::setw(12) << std::setprecision(3) << rep.optimum->length_m << std::setw(10) << std::setprecision(2) << 0.0;
   } else {

@@ -95,5 +95,35 @@ TEST(InflatedObstacles, ArcTouchingItsOwnRoundedCornerIsFree) {
   EXPECT_FALSE(obs.segmentFree({-1.0, 0.999}, {1.0, 0.999}));
 }
 
+TEST(InflatedObstacles, IndexedTestsEqualTheBruteForceOnes) {
+  // The spatial index only chooses which obstacles to test: every answer must equal testing all
+  // of them (index cell 0), for points, segments (short, long, along cell edges) and arcs, in a
+  // dense random world whose obstacles also cross the world edge (the index's outside list).
+  world::World w = testing::randomPlanningWorld(7, 40, 30);
+  w.boxes.push_back(box("edge", 14.8, 0.0, 2.0, 3.0, 0.3));
+  w.cylinders.push_back(cylinder("corner", -15.0, -10.0, 1.0));
+  for (double cell : {0.7, 2.5, 9.0}) {
+    const InflatedObstacles indexed(w, 0.6, 0.95, cell);
+    const InflatedObstacles brute(w, 0.6, 0.95, 0.0);
+    Rng rng(11);
+    int blocked = 0, free = 0;
+    for (int i = 0; i < 4000; ++i) {
+      const Vec2 a(rng.uniform(-16.0, 16.0), rng.uniform(-11.0, 11.0));
+      const double len = i % 4 == 0 ? rng.uniform(0.0, 40.0) : rng.uniform(0.0, 3.0);
+      const double th = i % 7 == 0 ? 0.5 * kPi * (i % 4) : rng.uniform(-kPi, kPi);  // some axis-aligned
+      const Vec2 b = a + len * Vec2(std::cos(th), std::sin(th));
+      ASSERT_EQ(indexed.pointFree(a), brute.pointFree(a)) << i;
+      const bool seg = brute.segmentFree(a, b);
+      ASSERT_EQ(indexed.segmentFree(a, b), seg) << i;
+      (seg ? free : blocked)++;
+      const double rho = rng.uniform(0.0, 2.0), a0 = rng.uniform(-kPi, kPi), sweep = rng.uniform(-2.0 * kPi, 2.0 * kPi);
+      const int skip = i % 3 == 0 ? static_cast<int>(i % brute.discs().size()) : -1;
+      ASSERT_EQ(indexed.arcFree(a, rho, a0, sweep, skip), brute.arcFree(a, rho, a0, sweep, skip)) << i;
+    }
+    EXPECT_GT(free, 400) << cell;
+    EXPECT_GT(blocked, 400) << cell;
+  }
+}
+
 }  // namespace
 }  // namespace ibis::planning

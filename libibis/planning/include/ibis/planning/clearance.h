@@ -13,6 +13,7 @@
 
 #include "ibis/core/geometry.h"
 #include "ibis/world/contact.h"
+#include "ibis/world/grid_index.h"
 #include "ibis/world/world.h"
 
 namespace ibis::planning {
@@ -43,9 +44,15 @@ class InflatedObstacles {
     double radius_m{1.0};
   };
 
+  /// Cell size of the spatial index (world::GridIndex) that the free-space tests use by default.
+  static constexpr double kDefaultIndexCell_m = 2.5;
+
   /// robot_height_m selects the obstacles the body can hit (z ranges overlapping [0, height],
-  /// touching counts, as world::ContactChecker).
-  InflatedObstacles(const world::World& world, double radius_m, double robot_height_m);
+  /// touching counts, as world::ContactChecker). The point, segment and arc tests look only at
+  /// the obstacles a grid of index_cell_m cells lists near the query (the same answers as testing
+  /// every obstacle, which index_cell_m = 0 does: the brute-force reference of the tests).
+  InflatedObstacles(const world::World& world, double radius_m, double robot_height_m,
+                    double index_cell_m = kDefaultIndexCell_m);
 
   [[nodiscard]] double radius() const { return radius_m_; }
   [[nodiscard]] const std::vector<Rect>& rects() const { return rects_; }
@@ -55,7 +62,7 @@ class InflatedObstacles {
   [[nodiscard]] const world::Bounds& worldBounds() const { return world_bounds_; }
 
   /// Signed clearance of the body origin: the smallest distance to an inflated obstacle boundary
-  /// (>= 0 outside every obstacle; negative inside one). Bounds are not included.
+  /// (>= 0 outside every obstacle; negative inside one). Bounds are not included. Every obstacle.
   [[nodiscard]] double clearance(const Vec2& p) const;
   /// Inside the free bounds and no closer than r - kTouchTolerance_m to any obstacle.
   [[nodiscard]] bool pointFree(const Vec2& p) const;
@@ -65,16 +72,28 @@ class InflatedObstacles {
   /// sweep_rad (> 0 counter-clockwise, < 0 clockwise). skip_disc: index of a disc to ignore (the
   /// arc's own disc), -1 for none. Bounds are checked too.
   [[nodiscard]] bool arcFree(const Vec2& c, double rho, double a0_rad, double sweep_rad, int skip_disc = -1) const;
+  /// True when the point lies deeper than kTouchTolerance_m inside rectangle `rect`'s inflation: a
+  /// straight segment ending there is not free (a cheap necessary condition of segmentFree).
+  [[nodiscard]] bool insideInflatedRect(std::size_t rect, const Vec2& p) const;
   /// True when some inflated obstacle reaches outside the free bounds (then the exact planner's
   /// optimality argument does not cover paths that would squeeze along the world edge).
   [[nodiscard]] bool touchesBounds() const;
 
  private:
+  /// Obstacle ids of the index: rects 0..nr-1, then discs.
+  [[nodiscard]] bool pointBlockedBy(std::uint32_t id, const Vec2& p) const;
+  [[nodiscard]] bool segmentBlockedBy(std::uint32_t id, const Vec2& a, const Vec2& b) const;
+  [[nodiscard]] bool arcBlockedBy(std::uint32_t id, const Vec2& c, double rho, double a0, double sweep,
+                                  int skip_disc) const;
+
   double radius_m_;
   world::Bounds world_bounds_;
   world::Bounds free_bounds_;
   std::vector<Rect> rects_;
   std::vector<Disc> discs_;
+  bool indexed_{false};
+  world::GridIndex index_;
+  std::vector<world::Aabb> boxes_;  ///< per id: the inflated obstacle's box as gridded
 };
 
 }  // namespace ibis::planning

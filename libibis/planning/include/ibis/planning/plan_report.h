@@ -4,6 +4,7 @@
 /// (optimum_length_m and, per planner, length_m, time_s, gap_to_optimum = length / optimum - 1,
 /// solved), and with benchmark_runs > 0 an OMPL benchmark log benchmark.log (for
 /// ompl_benchmark_statistics / Planner Arena).
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,7 +21,11 @@ struct PlanRequest {
   double radius_m{0.7766};      ///< disc radius (footprint half-diagonal + margin)
   double robot_height_m{0.95};
   std::vector<std::string> planners;  ///< OMPL planner names, in output order
-  PlannerOptions options;       ///< time budget / iterations shared by all planners (planner name ignored)
+  PlannerOptions options;       ///< iterations (or time) per planner (planner name ignored)
+  /// Wall-clock budget of the whole comparison [s] (infinite: none). The exact search gets what
+  /// is left of it, then each planner in turn an equal share of the rest (options.time_s is then
+  /// ignored unless options.iterations is set, which bounds work instead of time).
+  double time_budget_s{std::numeric_limits<double>::infinity()};
   unsigned benchmark_runs{0};   ///< > 0: also run ompl::tools::Benchmark with this many runs per planner
   std::uint32_t seed{1};        ///< recorded in plan.json (seedOmpl is the caller's job: once per process)
   std::string out_dir;          ///< empty: nothing written
@@ -31,6 +36,7 @@ struct PlanReport {
   std::string world_file;
   PlanRequest request;
   std::optional<ExactPath> optimum;
+  bool optimum_timed_out{false};  ///< the exact search ran out of the budget (no optimum known)
   double optimum_time_s{0.0};
   std::vector<PlanResult> results;
   std::string benchmark_log;  ///< path of the written log (empty: none)
