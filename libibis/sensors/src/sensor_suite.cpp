@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,8 +75,9 @@ Vec3 fanDirection(const Eigen::Matrix3d& R_BS, double psi_rad) {
 struct SensorSuite::Impl {
   Impl(const SensorSuiteSpec& spec, const world::World& w, const Rng& run_rng)
       : world(w),
-        caster(w),
-        contacts(w),
+        grid(world::makeObstacleGrid(w)),
+        caster(grid),
+        contacts(grid),
         enu_frame(enuFrameOf(w.origin)),
         scan_clock(spec.scanner.rate_hz),
         gps_clock(spec.gps.rate_hz),
@@ -93,24 +95,28 @@ struct SensorSuite::Impl {
     scan_origin_B = spec.scanner.mount.position();
     scan_dir_B.reserve(spec.scanner.beams);
     for (int i = 0; i < spec.scanner.beams; ++i) scan_dir_B.push_back(fanDirection(R_scan, spec.scanner.beamAngle(i)));
+    scan_fan = world::RayFan::make(scan_dir_B);  // nullopt (a mount that turns the fan over): ray by ray
 
     for (const auto& rf : spec.rangefinders) {
       range_rays.push_back({rf.mount.position(), fanDirection(rf.mount.rotation(), 0.0)});
       range_clocks.emplace_back(rf.rate_hz);
       range_rngs.push_back(run_rng.child("sensor/" + rf.name));
     }
-    // Radar fan: the axis, then every 2 deg outwards, plus the cone edges.
+    // Radar fan: the axis, then every 2 deg outwards, plus the cone edges, from right to left
+    // (presence is "any ray", so the order is free; a RayFan wants its bearings in turning order).
     constexpr double kRadarStepRad = deg2rad(2.0);
     for (const auto& rd : spec.radars) {
       const Eigen::Matrix3d R = rd.mount.rotation();
       const double half = rd.cone_half_angle_rad;
-      std::vector<Vec3> dirs{fanDirection(R, 0.0)};
+      std::vector<double> psi{-half, 0.0, half};
       for (int k = 1; k * kRadarStepRad < half - 1e-9; ++k) {
-        dirs.push_back(fanDirection(R, k * kRadarStepRad));
-        dirs.push_back(fanDirection(R, -k * kRadarStepRad));
+        psi.push_back(k * kRadarStepRad);
+        psi.push_back(-k * kRadarStepRad);
       }
-      dirs.push_back(fanDirection(R, half));
-      dirs.push_back(fanDirection(R, -half));
+      std::sort(psi.begin(), psi.end());
+      std::vector<Vec3> dirs;
+      for (const double a : psi) dirs.push_back(fanDirection(R, a));
+      radar_fans.push_back(world::RayFan::make(dirs));
       radar_dirs_B.push_back(std::move(dirs));
       radar_origin_B.push_back(rd.mount.position());
       radar_clocks.emplace_back(rd.rate_hz);
@@ -123,6 +129,17 @@ struct SensorSuite::Impl {
   }
 
   void run(const SensorSuiteSpec& spec, const robot::PlatformState& truth, double t_s, SensorFrame& f, bool force);
+  /// Hits of the rays o_B + t d_B at pose X_WB (c, s: cos/sin of its yaw), through the fan when there is one.
+  void castRays(const Pose2& X_WB, double c, double s, const Vec3& o_B, const std::vector<Vec3>& dirs_B,
+                const std::optional<world::RayFan>& fan, double max_range_m);
+  void sampleScanner(const ScannerSpec& sc, const Pose2& X, double c, double s, double t_s, ScanReading& r);
+  void sampleRadar(std::size_t k, const RadarSpec& rd, const Pose2& X, double c, double s, double t_s,
+                   RadarReading& r);
+  void sampleRangefinder(std::size_t k, const RangefinderSpec& rf, const Pose2& X, double c, double s, double t_s,
+                         RangeReading& r);
+  void sampleBumpers(const Pose2& X, double t_s, SensorFrame& f);
+  void sampleLocalisation(const SensorSuiteSpec& spec, const robot::PlatformState& truth, double t_s,
+                          SensorFrame& f, bool force);
 
   // Ray from a body-fixed origin/direction for the planar pose (c, s = cos/sin of the body yaw).
   [[nodiscard]] Ray3 worldRay(const Pose2& X_WB, double c, double s, const Vec3& o_B, const Vec3& d_B) const {
@@ -134,15 +151,20 @@ struct SensorSuite::Impl {
   }
 
   const world::World& world;
+  std::shared_ptr<const world::ObstacleGrid> grid;  // one grid for the rays and the bumpers
   world::RayCaster caster;
   world::ContactChecker contacts;
   mrpt::poses::CPose3D enu_frame;  // cached: computed once per world origin
 
   Vec3 scan_origin_B;
   std::vector<Vec3> scan_dir_B;
+  std::optional<world::RayFan> scan_fan;
   std::vector<BodyRay> range_rays;
   std::vector<Vec3> radar_origin_B;
   std::vector<std::vector<Vec3>> radar_dirs_B;
+  std::vector<std::optional<world::RayFan>> radar_fans;
+  std::vector<Ray3> rays;           // castRays' buffers
+  std::vector<world::RayHit> hits;
   std::vector<world::Footprint> bumper_fp;
 
   Schedule scan_clock, gps_clock, compass_clock, incl_clock, imu_clock, odo_clock;
@@ -191,79 +213,95 @@ double noise(Rng& rng, double stddev) { return stddev > 0.0 ? rng.gaussian(0.0, 
 
 }  // namespace
 
+void SensorSuite::Impl::castRays(const Pose2& X_WB, double c, double s, const Vec3& o_B, const std::vector<Vec3>& dirs_B,
+                                 const std::optional<world::RayFan>& fan, double max_range_m) {
+  rays.resize(dirs_B.size());
+  for (std::size_t i = 0; i < dirs_B.size(); ++i) rays[i] = worldRay(X_WB, c, s, o_B, dirs_B[i]);
+  if (fan) {
+    caster.castFan(*fan, X_WB.yaw_rad, rays, max_range_m, hits);
+    return;
+  }
+  hits.resize(rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = caster.cast(rays[i], max_range_m);
+}
+
+void SensorSuite::Impl::sampleScanner(const ScannerSpec& sc, const Pose2& X, double c, double s, double t_s,
+                                      ScanReading& r) {
+  castRays(X, c, s, scan_origin_B, scan_dir_B, scan_fan, sc.range_max_m);
+  for (int i = 0; i < sc.beams; ++i) {  // noise in beam order: the stream's draws do not depend on the caster
+    const world::RayHit& hit = hits[i];
+    if (hit.hit()) {
+      r.range_m[i] = std::clamp(hit.range_m + noise(scan_rng, sc.noise_std_m), sc.range_min_m, sc.range_max_m);
+      r.valid[i] = 1;
+    } else {
+      r.range_m[i] = sc.range_max_m;
+      r.valid[i] = 0;
+    }
+  }
+  r.t_s = t_s;
+  r.fresh = true;
+}
+
+void SensorSuite::Impl::sampleRangefinder(std::size_t k, const RangefinderSpec& rf, const Pose2& X, double c,
+                                          double s, double t_s, RangeReading& r) {
+  const BodyRay& br = range_rays[k];
+  const world::RayHit hit = caster.cast(worldRay(X, c, s, br.origin_B, br.dir_B), rf.range_max_m);
+  r.echo = hit.hit() && hit.range_m >= rf.range_min_m && hit.range_m <= rf.range_max_m;
+  r.range_m = r.echo ? std::clamp(hit.range_m + noise(range_rngs[k], rf.noise_std_m), rf.range_min_m, rf.range_max_m)
+                     : rf.range_max_m;
+  r.t_s = t_s;
+  r.fresh = true;
+}
+
+void SensorSuite::Impl::sampleRadar(std::size_t k, const RadarSpec& rd, const Pose2& X, double c, double s,
+                                    double t_s, RadarReading& r) {
+  castRays(X, c, s, radar_origin_B[k], radar_dirs_B[k], radar_fans[k], rd.range_max_m);
+  bool presence = false;
+  for (const world::RayHit& hit : hits) {
+    // Only standing objects reflect: the ground (and the inside of a pit) does not count.
+    const bool object = hit.kind == world::HitKind::Box || hit.kind == world::HitKind::Cylinder;
+    presence = presence || (object && hit.range_m >= rd.range_min_m && hit.range_m <= rd.range_max_m);
+  }
+  r.presence = presence;
+  r.t_s = t_s;
+  r.fresh = true;
+}
+
+void SensorSuite::Impl::sampleBumpers(const Pose2& X, double t_s, SensorFrame& f) {
+  for (std::size_t k = 0; k < bumper_fp.size(); ++k) {  // bumpers are switches: read on every call
+    bool contact = false;
+    if (contacts.inContact(X, bumper_fp[k])) {
+      // A pit under the strip is not something a bumper can feel.
+      for (const world::Contact& ct : contacts.contacts(X, bumper_fp[k])) contact = contact || ct.kind != 3;
+    }
+    f.bumpers[k].contact = contact;
+    f.bumpers[k].t_s = t_s;
+    f.bumpers[k].fresh = true;
+  }
+}
+
 // All sampling lives here; `force` bypasses (and leaves alone) the schedules (sampleAll).
 void SensorSuite::Impl::run(const SensorSuiteSpec& spec, const robot::PlatformState& truth, double t_s,
                             SensorFrame& f, bool force) {
-  Impl& im = *this;
   sizeFrame(spec, f);
   clearFresh(f);
   f.t_s = t_s;
   const Pose2& X = truth.X_WB;
   const double c = std::cos(X.yaw_rad), s = std::sin(X.yaw_rad);
+  if (force || scan_clock.due(t_s)) sampleScanner(spec.scanner, X, c, s, t_s, f.scan);
+  for (std::size_t k = 0; k < spec.rangefinders.size(); ++k)
+    if (force || range_clocks[k].due(t_s)) sampleRangefinder(k, spec.rangefinders[k], X, c, s, t_s, f.ranges[k]);
+  for (std::size_t k = 0; k < spec.radars.size(); ++k)
+    if (force || radar_clocks[k].due(t_s)) sampleRadar(k, spec.radars[k], X, c, s, t_s, f.radars[k]);
+  sampleBumpers(X, t_s, f);
+  sampleLocalisation(spec, truth, t_s, f, force);
+}
+
+void SensorSuite::Impl::sampleLocalisation(const SensorSuiteSpec& spec, const robot::PlatformState& truth,
+                                           double t_s, SensorFrame& f, bool force) {
+  Impl& im = *this;
+  const Pose2& X = truth.X_WB;
   auto due = [&](Schedule& clk) { return force || clk.due(t_s); };
-
-  if (due(im.scan_clock)) {
-    const ScannerSpec& sc = spec.scanner;
-    ScanReading& r = f.scan;
-    for (int i = 0; i < sc.beams; ++i) {
-      const world::RayHit hit = im.caster.cast(im.worldRay(X, c, s, im.scan_origin_B, im.scan_dir_B[i]), sc.range_max_m);
-      if (hit.hit()) {
-        r.range_m[i] = std::clamp(hit.range_m + noise(im.scan_rng, sc.noise_std_m), sc.range_min_m, sc.range_max_m);
-        r.valid[i] = 1;
-      } else {
-        r.range_m[i] = sc.range_max_m;
-        r.valid[i] = 0;
-      }
-    }
-    r.t_s = t_s;
-    r.fresh = true;
-  }
-
-  for (std::size_t k = 0; k < spec.rangefinders.size(); ++k) {
-    if (!due(im.range_clocks[k])) continue;
-    const RangefinderSpec& rf = spec.rangefinders[k];
-    const BodyRay& br = im.range_rays[k];
-    const world::RayHit hit = im.caster.cast(im.worldRay(X, c, s, br.origin_B, br.dir_B), rf.range_max_m);
-    RangeReading& r = f.ranges[k];
-    r.echo = hit.hit() && hit.range_m >= rf.range_min_m && hit.range_m <= rf.range_max_m;
-    r.range_m = r.echo ? std::clamp(hit.range_m + noise(im.range_rngs[k], rf.noise_std_m), rf.range_min_m,
-                                    rf.range_max_m)
-                       : rf.range_max_m;
-    r.t_s = t_s;
-    r.fresh = true;
-  }
-
-  for (std::size_t k = 0; k < spec.radars.size(); ++k) {
-    if (!due(im.radar_clocks[k])) continue;
-    const RadarSpec& rd = spec.radars[k];
-    bool presence = false;
-    for (const Vec3& d_B : im.radar_dirs_B[k]) {
-      const world::RayHit hit = im.caster.cast(im.worldRay(X, c, s, im.radar_origin_B[k], d_B), rd.range_max_m);
-      // Only standing objects reflect: the ground (and the inside of a pit) does not count.
-      const bool object = hit.kind == world::HitKind::Box || hit.kind == world::HitKind::Cylinder;
-      if (object && hit.range_m >= rd.range_min_m && hit.range_m <= rd.range_max_m) {
-        presence = true;
-        break;
-      }
-    }
-    f.radars[k].presence = presence;
-    f.radars[k].t_s = t_s;
-    f.radars[k].fresh = true;
-  }
-
-  {  // bumpers are switches: read on every call
-    for (std::size_t k = 0; k < spec.bumpers.size(); ++k) {
-      bool contact = false;
-      if (im.contacts.inContact(X, im.bumper_fp[k])) {
-        // A pit under the strip is not something a bumper can feel.
-        for (const world::Contact& ct : im.contacts.contacts(X, im.bumper_fp[k])) contact = contact || ct.kind != 3;
-      }
-      f.bumpers[k].contact = contact;
-      f.bumpers[k].t_s = t_s;
-      f.bumpers[k].fresh = true;
-    }
-  }
-
   if (due(im.gps_clock)) {
     const GpsSpec& g = spec.gps;
     const Vec2 p = X.transformPoint(Vec2(g.antenna.x_m, g.antenna.y_m));

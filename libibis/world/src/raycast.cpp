@@ -11,10 +11,13 @@
 //  - cylinder: vertical cylinder with a z range (side quadratic intersected with the cap slab).
 // A ray starting inside a solid hits it at range 0.
 //
-// Speed: a uniform 2D grid over the bounds lists each solid in every cell its 2D bounding box
-// covers; cast() walks the cells under the ray's xy projection (Amanatides & Woo DDA) only up to
+// Speed: the world's ObstacleGrid lists each obstacle in every cell its 2D bounding box covers;
+// cast() walks the cells under the ray's xy projection (Amanatides & Woo DDA) only up to
 // min(max range, ground hit), tests each solid once (visit stamp), and stops as soon as the best
-// hit lies before the current cell's exit. No allocation per ray.
+// hit lies before the current cell's exit. castFan() finds the solids near a fan once and tests
+// each against the rays of its bearing cone only. Both make exactly cast()'s per-ray tests, in
+// another order: the nearest hit is the same (a tie between two solids at one range, which
+// has measure zero, may name either). No allocation per ray.
 #include "ibis/world/raycast.h"
 
 #include <algorithm>
@@ -30,16 +33,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTinyDir = 1e-12;  // direction components below this are treated as parallel
 
-/// Narrows [t_lo, t_hi] by the slab lo <= o + t d <= hi; false when the interval becomes empty.
-inline bool slab(double o, double d, double lo, double hi, double& t_lo, double& t_hi) {
-  if (std::abs(d) < kTinyDir) return o >= lo && o <= hi;
-  const double inv = 1.0 / d;
-  double t1 = (lo - o) * inv, t2 = (hi - o) * inv;
-  if (t1 > t2) std::swap(t1, t2);
-  t_lo = std::max(t_lo, t1);
-  t_hi = std::min(t_hi, t2);
-  return t_lo <= t_hi;
-}
+using detail::clipToSlab;
 
 /// Entry distance of the ray into an interval [t_lo, t_hi] of "inside" parameters, or inf.
 inline double entry(double t_lo, double t_hi) {
@@ -49,75 +43,52 @@ inline double entry(double t_lo, double t_hi) {
 
 }  // namespace
 
-RayCaster::RayCaster(const World& world, double cell_size_m) : world_(world), cell_size_m_(cell_size_m) {
-  IBIS_CHECK(cell_size_m > 0.0 && std::isfinite(cell_size_m), "cell size must be positive");
-  const Bounds& b = world.bounds;
-  IBIS_CHECK(b.x_max_m > b.x_min_m && b.y_max_m > b.y_min_m, "world bounds are empty");
-  inv_cell_ = 1.0 / cell_size_m;
-  x0_ = b.x_min_m;
-  y0_ = b.y_min_m;
-  nx_ = std::max(1, static_cast<int>(std::ceil((b.x_max_m - b.x_min_m) * inv_cell_)));
-  ny_ = std::max(1, static_cast<int>(std::ceil((b.y_max_m - b.y_min_m) * inv_cell_)));
-  IBIS_CHECK(static_cast<double>(nx_) * ny_ <= 16.0e6, "ray-cast grid too fine for the world bounds");
-  const double gz = world.ground_z_m;
+std::optional<RayFan> RayFan::make(const std::vector<Vec3>& dirs_B) {
+  if (dirs_B.empty()) return std::nullopt;
+  RayFan fan;
+  for (const Vec3& d : dirs_B)
+    if (std::hypot(d.x(), d.y()) < 1e-9) return std::nullopt;  // vertical: no bearing
+  fan.first_bearing_rad_ = std::atan2(dirs_B[0].y(), dirs_B[0].x());
+  for (const Vec3& d : dirs_B) {
+    double rel = std::atan2(d.y(), d.x()) - fan.first_bearing_rad_;
+    if (rel < 0.0) rel += 2.0 * kPi;
+    if (rel >= 2.0 * kPi) rel -= 2.0 * kPi;
+    if (rel >= kPi - 1e-9 || (!fan.bearing_rad_.empty() && rel < fan.bearing_rad_.back())) return std::nullopt;
+    fan.bearing_rad_.push_back(rel);
+  }
+  return fan;
+}
 
+RayCaster::RayCaster(const World& world, double cell_size_m) : RayCaster(makeObstacleGrid(world, cell_size_m)) {}
+
+RayCaster::RayCaster(std::shared_ptr<const ObstacleGrid> grid)
+    : grid_(std::move(grid)), world_(grid_->world()), index_(grid_->index()) {
+  const World& world = world_;
+  const double gz = world.ground_z_m;
   n_boxes_ = static_cast<std::uint32_t>(world.boxes.size());
   for (const Box& bx : world.boxes) {
     const auto r = detail::makeRect(bx.centre_m.x(), bx.centre_m.y(), bx.yaw_rad, bx.size_m.x(), bx.size_m.y());
     boxes_.push_back({r.cx, r.cy, r.c, r.s, r.hx, r.hy, gz + bx.z_min_m, gz + bx.z_min_m + bx.height_m});
+    bound_radius_.push_back(std::hypot(r.hx, r.hy));
   }
-  for (const Cylinder& cy : world.cylinders)
+  for (const Cylinder& cy : world.cylinders) {
     cyls_.push_back({cy.centre_m.x(), cy.centre_m.y(), cy.radius_m * cy.radius_m, gz + cy.z_min_m,
                      gz + cy.z_min_m + cy.height_m});
+    bound_radius_.push_back(cy.radius_m);
+  }
   for (const Hole& h : world.holes) {
     const auto r = detail::makeRect(h.centre_m.x(), h.centre_m.y(), h.yaw_rad, h.size_m.x(), h.size_m.y());
     holes_.push_back({r.cx, r.cy, r.c, r.s, r.hx, r.hy, gz - h.depth_m});
   }
-
-  const std::size_t n_cells = static_cast<std::size_t>(nx_) * ny_;
-  cells_.assign(n_cells, {});
-  std::vector<std::vector<std::uint32_t>> hole_cells(n_cells);
-  // Registers id in the cells covered by the AABB [xmin,xmax]x[ymin,ymax]; false when it leaves the bounds.
-  auto registerAabb = [&](std::vector<std::vector<std::uint32_t>>& grid, std::uint32_t id, double xmin,
-                          double xmax, double ymin, double ymax) {
-    if (xmin < b.x_min_m || xmax > b.x_max_m || ymin < b.y_min_m || ymax > b.y_max_m) return false;
-    const int ix0 = std::clamp(static_cast<int>(std::floor((xmin - x0_) * inv_cell_)), 0, nx_ - 1);
-    const int ix1 = std::clamp(static_cast<int>(std::floor((xmax - x0_) * inv_cell_)), 0, nx_ - 1);
-    const int iy0 = std::clamp(static_cast<int>(std::floor((ymin - y0_) * inv_cell_)), 0, ny_ - 1);
-    const int iy1 = std::clamp(static_cast<int>(std::floor((ymax - y0_) * inv_cell_)), 0, ny_ - 1);
-    for (int iy = iy0; iy <= iy1; ++iy)
-      for (int ix = ix0; ix <= ix1; ++ix) grid[static_cast<std::size_t>(iy) * nx_ + ix].push_back(id);
-    return true;
-  };
-  for (std::uint32_t i = 0; i < boxes_.size(); ++i) {
-    const auto& d = boxes_[i];
-    const double ex = std::abs(d.c) * d.hx + std::abs(d.s) * d.hy, ey = std::abs(d.s) * d.hx + std::abs(d.c) * d.hy;
-    if (!registerAabb(cells_, i, d.cx - ex, d.cx + ex, d.cy - ey, d.cy + ey)) outside_.push_back(i);
-  }
-  for (std::uint32_t i = 0; i < cyls_.size(); ++i) {
-    const auto& d = cyls_[i];
-    const double r = std::sqrt(d.r2);
-    const std::uint32_t id = n_boxes_ + i;
-    if (!registerAabb(cells_, id, d.cx - r, d.cx + r, d.cy - r, d.cy + r)) outside_.push_back(id);
-  }
-  for (std::uint32_t i = 0; i < holes_.size(); ++i) {
-    const auto& d = holes_[i];
-    const double ex = std::abs(d.c) * d.hx + std::abs(d.s) * d.hy, ey = std::abs(d.s) * d.hx + std::abs(d.c) * d.hy;
-    if (!registerAabb(hole_cells, i, d.cx - ex, d.cx + ex, d.cy - ey, d.cy + ey)) outside_holes_.push_back(i);
-  }
-  auto flatten = [n_cells](const std::vector<std::vector<std::uint32_t>>& grid, std::vector<std::uint32_t>& begin,
-                           std::vector<std::uint32_t>& items) {
-    begin.assign(n_cells + 1, 0);
-    for (std::size_t c = 0; c < n_cells; ++c) begin[c + 1] = begin[c] + static_cast<std::uint32_t>(grid[c].size());
-    items.clear();
-    items.reserve(begin[n_cells]);
-    for (const auto& cell : grid) items.insert(items.end(), cell.begin(), cell.end());
-  };
-  flatten(cells_, cell_begin_, cell_items_);
-  flatten(hole_cells, hole_begin_, hole_items_);
-  cells_.clear();  // only needed while building; cast() reads the flat lists
-  cells_.shrink_to_fit();
   stamp_.assign(boxes_.size() + cyls_.size(), 0);
+}
+
+std::uint32_t RayCaster::nextMark() const {
+  if (++stamp_counter_ == 0) {  // wrapped: clear the marks
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    stamp_counter_ = 1;
+  }
+  return stamp_counter_;
 }
 
 double RayCaster::intersectSolid(std::uint32_t id, const Ray3& ray) const {
@@ -129,13 +100,13 @@ double RayCaster::intersectSolid(std::uint32_t id, const Ray3& ray) const {
     const double px = o.x() - b.cx, py = o.y() - b.cy;
     const double lox = b.c * px + b.s * py, loy = -b.s * px + b.c * py;
     const double ldx = b.c * d.x() + b.s * d.y(), ldy = -b.s * d.x() + b.c * d.y();
-    if (!slab(o.z(), d.z(), b.z_lo, b.z_hi, t_lo, t_hi)) return kInf;
-    if (!slab(lox, ldx, -b.hx, b.hx, t_lo, t_hi)) return kInf;
-    if (!slab(loy, ldy, -b.hy, b.hy, t_lo, t_hi)) return kInf;
+    if (!clipToSlab(o.z(), d.z(), b.z_lo, b.z_hi, t_lo, t_hi)) return kInf;
+    if (!clipToSlab(lox, ldx, -b.hx, b.hx, t_lo, t_hi)) return kInf;
+    if (!clipToSlab(loy, ldy, -b.hy, b.hy, t_lo, t_hi)) return kInf;
     return entry(t_lo, t_hi);
   }
   const CylData& c = cyls_[id - n_boxes_];
-  if (!slab(o.z(), d.z(), c.z_lo, c.z_hi, t_lo, t_hi)) return kInf;
+  if (!clipToSlab(o.z(), d.z(), c.z_lo, c.z_hi, t_lo, t_hi)) return kInf;
   const double fx = o.x() - c.cx, fy = o.y() - c.cy;
   const double a = d.x() * d.x() + d.y() * d.y();
   const double cc = fx * fx + fy * fy - c.r2;
@@ -172,29 +143,28 @@ double RayCaster::pitExit(const HoleData& h, const Ray3& ray) const {
 }
 
 int RayCaster::findHole(double x, double y, double z, int exclude) const {
+  if (holes_.empty()) return -1;
+  const std::uint32_t first_hole = n_boxes_ + static_cast<std::uint32_t>(cyls_.size());
   auto inside = [&](std::uint32_t i) {
     const HoleData& h = holes_[i];
     return static_cast<int>(i) != exclude && z > h.z_floor &&
            detail::pointInRect(detail::OrientedRect{h.cx, h.cy, h.c, h.s, h.hx, h.hy}, x, y);
   };
-  for (std::uint32_t i : outside_holes_)
-    if (inside(i)) return static_cast<int>(i);
-  const double fx = (x - x0_) * inv_cell_, fy = (y - y0_) * inv_cell_;
-  if (fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_) {
-    const std::size_t cell = static_cast<std::size_t>(fy) * nx_ + static_cast<std::size_t>(fx);
-    for (std::uint32_t k = hole_begin_[cell]; k < hole_begin_[cell + 1]; ++k)
-      if (inside(hole_items_[k])) return static_cast<int>(hole_items_[k]);
+  for (std::uint32_t id : index_.outside(ObstacleGrid::kHoles))
+    if (inside(id - first_hole)) return static_cast<int>(id - first_hole);
+  const long long cell = index_.cellAt(x, y);
+  if (cell >= 0) {
+    for (const std::uint32_t* q = index_.begin(cell, ObstacleGrid::kHoles); q != index_.end(cell, ObstacleGrid::kHoles); ++q)
+      if (inside(*q - first_hole)) return static_cast<int>(*q - first_hole);
   }
   return -1;
 }
 
-RayHit RayCaster::cast(const Ray3& ray, double max_range_m) const {
+RayHit RayCaster::groundHit(const Ray3& ray, double max_range_m, double& t_end) const {
   const Vec3& o = ray.origin_W;
   const Vec3& d = ray.dir_W;
   RayHit best{max_range_m, HitKind::None, -1};
-
-  // 1. Ground (or the pit the ray falls into).
-  double t_end = max_range_m;  // solids beyond the ground hit are hidden by the ground
+  t_end = max_range_m;  // solids beyond the ground hit are hidden by the ground
   if (d.z() < -kTinyDir) {
     const double t_g = std::max((world_.ground_z_m - o.z()) / d.z(), 0.0);
     if (t_g <= max_range_m) {
@@ -220,70 +190,98 @@ RayHit RayCaster::cast(const Ray3& ray, double max_range_m) const {
       }
     }
   }
+  return best;
+}
 
-  auto consider = [&](std::uint32_t id) {
-    const double t = intersectSolid(id, ray);
-    if (t < best.range_m && t <= t_end) {
-      best.range_m = t;
-      if (id < n_boxes_) {
-        best.kind = HitKind::Box;
-        best.index = static_cast<int>(id);
-      } else {
-        best.kind = HitKind::Cylinder;
-        best.index = static_cast<int>(id - n_boxes_);
+void RayCaster::consider(std::uint32_t id, const Ray3& ray, double t_end, RayHit& best) const {
+  const double t = intersectSolid(id, ray);
+  if (t < best.range_m && t <= t_end) {
+    best.range_m = t;
+    if (id < n_boxes_) {
+      best.kind = HitKind::Box;
+      best.index = static_cast<int>(id);
+    } else {
+      best.kind = HitKind::Cylinder;
+      best.index = static_cast<int>(id - n_boxes_);
+    }
+  }
+}
+
+RayHit RayCaster::cast(const Ray3& ray, double max_range_m) const {
+  const Vec3& o = ray.origin_W;
+  const Vec3& d = ray.dir_W;
+  double t_end = max_range_m;
+  RayHit best = groundHit(ray, max_range_m, t_end);  // 1. ground (or the pit the ray falls into)
+  // 2. Solids that leave the bounds: always tested.
+  for (std::uint32_t id : index_.outside(ObstacleGrid::kSolids)) consider(id, ray, t_end, best);
+  // 3. The cells under the part of [0, min(t_end, best)] that lies over the grid, nearest first;
+  // stop once the best hit lies before the current cell's exit.
+  const std::uint32_t mark = nextMark();
+  index_.walkLine(o.x(), o.y(), d.x(), d.y(), 0.0, std::min(t_end, best.range_m), [&](std::size_t cell, double t_exit) {
+    for (const std::uint32_t* q = index_.begin(cell, ObstacleGrid::kSolids); q != index_.end(cell, ObstacleGrid::kSolids); ++q) {
+      if (stamp_[*q] == mark) continue;
+      stamp_[*q] = mark;
+      consider(*q, ray, t_end, best);
+    }
+    return best.range_m > t_exit;
+  });
+  return best;
+}
+
+void RayCaster::castFan(const RayFan& fan, double yaw_rad, const std::vector<Ray3>& rays, double max_range_m,
+                        std::vector<RayHit>& hits) const {
+  const std::size_t n = fan.size();
+  IBIS_CHECK(rays.size() == n, "castFan: one ray per fan direction");
+  hits.resize(n);
+  fan_t_end_.resize(n);
+  // 1. Ground hits; the box around the origin and every ray's end (the nearer of its ground hit
+  // and max range) holds every solid point a ray can meet first.
+  const double ox = rays[0].origin_W.x(), oy = rays[0].origin_W.y();
+  double x_lo = ox, x_hi = ox, y_lo = oy, y_hi = oy;
+  for (std::size_t i = 0; i < n; ++i) {
+    hits[i] = groundHit(rays[i], max_range_m, fan_t_end_[i]);
+    const double t = std::min(fan_t_end_[i], hits[i].range_m);
+    const double ex = ox + t * rays[i].dir_W.x(), ey = oy + t * rays[i].dir_W.y();
+    x_lo = std::min(x_lo, ex), x_hi = std::max(x_hi, ex), y_lo = std::min(y_lo, ey), y_hi = std::max(y_hi, ey);
+  }
+  constexpr double kMargin_m = 1e-6;  // far above rounding
+  x_lo -= kMargin_m, x_hi += kMargin_m, y_lo -= kMargin_m, y_hi += kMargin_m;
+  // 2. The solids gridded in that box (each once) and those outside the bounds.
+  const std::uint32_t mark = nextMark();
+  fan_ids_.assign(index_.outside(ObstacleGrid::kSolids).begin(), index_.outside(ObstacleGrid::kSolids).end());
+  index_.forCellsInBox(x_lo, x_hi, y_lo, y_hi, [&](std::size_t cell) {
+    for (const std::uint32_t* q = index_.begin(cell, ObstacleGrid::kSolids); q != index_.end(cell, ObstacleGrid::kSolids); ++q) {
+      if (stamp_[*q] == mark) continue;
+      stamp_[*q] = mark;
+      fan_ids_.push_back(*q);
+    }
+  });
+  // 3. Each solid against the rays whose bearing lies within the cone its bounding circle
+  // subtends from the origin (grown by a margin far above rounding).
+  const double span = fan.bearing_rad_.back();
+  for (const std::uint32_t id : fan_ids_) {
+    const bool box = id < n_boxes_;
+    const double cx = box ? boxes_[id].cx : cyls_[id - n_boxes_].cx, cy = box ? boxes_[id].cy : cyls_[id - n_boxes_].cy;
+    const double rho = bound_radius_[id] * (1.0 + 1e-12) + 1e-9;
+    const double vx = cx - ox, vy = cy - oy, dist2 = vx * vx + vy * vy;
+    if (dist2 <= rho * rho) {  // the origin is inside the circle: every ray
+      for (std::size_t i = 0; i < n; ++i) consider(id, rays[i], fan_t_end_[i], hits[i]);
+      continue;
+    }
+    const double half = std::asin(rho / std::sqrt(dist2)) + 1e-9;
+    double mid = std::atan2(vy, vx) - yaw_rad - fan.first_bearing_rad_;
+    mid = std::remainder(mid, 2.0 * kPi);  // in [-pi, pi]
+    for (const double shift : {-2.0 * kPi, 0.0, 2.0 * kPi}) {
+      const double lo = mid - half + shift, hi = mid + half + shift;
+      if (hi < 0.0 || lo > span) continue;
+      const auto first = std::lower_bound(fan.bearing_rad_.begin(), fan.bearing_rad_.end(), lo);
+      const auto last = std::upper_bound(first, fan.bearing_rad_.end(), hi);
+      for (auto it = first; it != last; ++it) {
+        const auto i = static_cast<std::size_t>(it - fan.bearing_rad_.begin());
+        consider(id, rays[i], fan_t_end_[i], hits[i]);
       }
     }
-  };
-
-  // 2. Solids that leave the bounds: always tested.
-  for (std::uint32_t id : outside_) consider(id);
-
-  // 3. Grid traversal over [t_a, t_b], the part of [0, t_end] whose xy projection is in the grid.
-  const double gx0 = x0_, gx1 = x0_ + nx_ * cell_size_m_, gy0 = y0_, gy1 = y0_ + ny_ * cell_size_m_;
-  double t_a = 0.0, t_b = std::min(t_end, best.range_m);
-  if (!slab(o.x(), d.x(), gx0, gx1, t_a, t_b) || !slab(o.y(), d.y(), gy0, gy1, t_a, t_b)) return best;
-  if (cell_items_.empty()) return best;
-
-  if (++stamp_counter_ == 0) {  // wrapped: clear the marks
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    stamp_counter_ = 1;
   }
-  const std::uint32_t mark = stamp_counter_;
-
-  const double sx = o.x() + t_a * d.x(), sy = o.y() + t_a * d.y();
-  int ix = std::clamp(static_cast<int>(std::floor((sx - x0_) * inv_cell_)), 0, nx_ - 1);
-  int iy = std::clamp(static_cast<int>(std::floor((sy - y0_) * inv_cell_)), 0, ny_ - 1);
-  const int step_x = d.x() > 0.0 ? 1 : -1, step_y = d.y() > 0.0 ? 1 : -1;
-  double t_max_x = kInf, t_max_y = kInf, t_delta_x = kInf, t_delta_y = kInf;
-  if (std::abs(d.x()) >= kTinyDir) {
-    t_max_x = (x0_ + (ix + (step_x > 0 ? 1 : 0)) * cell_size_m_ - o.x()) / d.x();
-    t_delta_x = cell_size_m_ / std::abs(d.x());
-  }
-  if (std::abs(d.y()) >= kTinyDir) {
-    t_max_y = (y0_ + (iy + (step_y > 0 ? 1 : 0)) * cell_size_m_ - o.y()) / d.y();
-    t_delta_y = cell_size_m_ / std::abs(d.y());
-  }
-  for (;;) {
-    const std::size_t cell = static_cast<std::size_t>(iy) * nx_ + ix;
-    for (std::uint32_t k = cell_begin_[cell], e = cell_begin_[cell + 1]; k < e; ++k) {
-      const std::uint32_t id = cell_items_[k];
-      if (stamp_[id] == mark) continue;
-      stamp_[id] = mark;
-      consider(id);
-    }
-    const double t_cell_exit = std::min(t_max_x, t_max_y);
-    if (best.range_m <= t_cell_exit || t_cell_exit >= t_b) break;
-    if (t_max_x < t_max_y) {
-      ix += step_x;
-      if (ix < 0 || ix >= nx_) break;
-      t_max_x += t_delta_x;
-    } else {
-      iy += step_y;
-      if (iy < 0 || iy >= ny_) break;
-      t_max_y += t_delta_y;
-    }
-  }
-  return best;
 }
 
 }  // namespace ibis::world

@@ -226,7 +226,7 @@ TEST(Contact, GridSearchMatchesLinearScan) {
       w.holes.push_back(h);
     }
   }
-  const ContactChecker grid(w, 2.0), fine(w, 0.5), single(w, 1e4);
+  const ContactChecker grid(makeObstacleGrid(w, 2.0)), fine(w, 0.5), single(w, 1e4);
   int in_contact = 0;
   for (int i = 0; i < 3000; ++i) {
     const Pose2 X{rng.uniform(-24, 24), rng.uniform(-24, 24), rng.uniform(-kPi, kPi)};

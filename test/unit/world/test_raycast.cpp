@@ -373,5 +373,85 @@ TEST(RayCast, GridIndexMatchesSingleCellAndRayMarching) {
   for (int k = 0; k < 5; ++k) EXPECT_GT(kinds_hit[k], 10) << "kind " << k;
 }
 
+TEST(RayCast, FanEqualsRayByRay) {
+  // castFan finds the solids near the fan once and tests each only against the rays of its bearing
+  // cone; the hits must be cast()'s, bit for bit, for scanner-like tilted fans, level radar cones
+  // and wide fans, from origins anywhere (inside bounding circles, outside the bounds).
+  Rng rng = Rng(77).child("test/raycast_fan");
+  const World w = randomWorld(rng, 80);
+  const auto grid = makeObstacleGrid(w);
+  const RayCaster caster(grid);
+  int compared = 0, solid_hits = 0;
+  for (int f = 0; f < 400; ++f) {
+    const int n = f % 3 == 0 ? 101 : f % 3 == 1 ? 17 : 41;
+    const double span = f % 3 == 0 ? deg2rad(100) : f % 3 == 1 ? deg2rad(30) : deg2rad(175);
+    const double pitch = f % 3 == 1 ? 0.0 : rng.uniform(-0.1, 0.3);  // positive: down
+    std::vector<Vec3> dirs_B;
+    for (int i = 0; i < n; ++i) {
+      const double a = -0.5 * span + i * span / (n - 1);
+      dirs_B.emplace_back(std::cos(pitch) * std::cos(a), std::cos(pitch) * std::sin(a), -std::sin(pitch));
+    }
+    const auto fan = RayFan::make(dirs_B);
+    ASSERT_TRUE(fan);
+    const Pose2 X{rng.uniform(-24, 24), rng.uniform(-24, 24), rng.uniform(-kPi, kPi)};
+    const Vec3 o(X.x_m, X.y_m, rng.uniform(0.1, 1.5));
+    const double c = std::cos(X.yaw_rad), s = std::sin(X.yaw_rad);
+    std::vector<Ray3> rays;
+    for (const Vec3& d : dirs_B) rays.push_back({o, Vec3(c * d.x() - s * d.y(), s * d.x() + c * d.y(), d.z())});
+    const double max_range = rng.uniform(5.0, 30.0);
+    std::vector<RayHit> hits;
+    caster.castFan(*fan, X.yaw_rad, rays, max_range, hits);
+    ASSERT_EQ(hits.size(), rays.size());
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      const RayHit one = caster.cast(rays[i], max_range);
+      ASSERT_EQ(hits[i].kind, one.kind) << "fan " << f << " ray " << i;
+      ASSERT_EQ(hits[i].index, one.index) << "fan " << f << " ray " << i;
+      ASSERT_EQ(hits[i].range_m, one.range_m) << "fan " << f << " ray " << i;
+      solid_hits += one.kind == HitKind::Box || one.kind == HitKind::Cylinder;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 134 * 101 + 133 * (17 + 41));  // 134 scanner, 133 radar, 133 wide fans
+  EXPECT_GT(solid_hits, 1000);                      // not vacuous: many rays end on solids
+}
+
+TEST(RayCast, FanNeedsBearingsTurningLessThanHalfATurn) {
+  auto dir = [](double a) { return Vec3(std::cos(a), std::sin(a), -0.05); };
+  EXPECT_TRUE(RayFan::make({dir(-1.0), dir(0.0), dir(1.0)}));
+  EXPECT_FALSE(RayFan::make({dir(1.0), dir(0.0), dir(-1.0)}));  // clockwise
+  EXPECT_FALSE(RayFan::make({dir(-1.6), dir(1.6)}));            // more than 180 deg
+  EXPECT_FALSE(RayFan::make({dir(0.0), Vec3(0.0, 0.0, -1.0)}));  // vertical: no bearing
+  EXPECT_FALSE(RayFan::make({}));
+}
+
+TEST(ObstacleGrid, OneGridServesTheCasterAndTheContactChecker) {
+  // The ids run boxes, cylinders, holes; solids and holes are separate layers, and a caster and
+  // a contact checker built on one shared grid answer as those that build their own.
+  World w = emptyWorld();
+  w.boxes.push_back(box(5, 0, 1, 1, 0.3, 1));
+  w.boxes.push_back(box(-5, 3, 2, 1, 0.0, 1));
+  w.cylinders.push_back({"c", {0.0, 6.0}, 0.5, 0.0, 1.0});
+  Hole h;
+  h.centre_m = {0.0, -6.0};
+  w.holes.push_back(h);
+  const auto grid = makeObstacleGrid(w);
+  EXPECT_EQ(grid->size(), 4u);
+  EXPECT_EQ(grid->kind(1), ObstacleGrid::Kind::Box);
+  EXPECT_EQ(grid->kind(2), ObstacleGrid::Kind::Cylinder);
+  EXPECT_EQ(grid->kind(3), ObstacleGrid::Kind::Hole);
+  EXPECT_EQ(grid->indexOf(3), 0u);
+  const std::size_t cell = static_cast<std::size_t>(grid->index().cellAt(0.0, -6.0));
+  EXPECT_EQ(grid->index().end(cell, ObstacleGrid::kSolids) - grid->index().begin(cell, ObstacleGrid::kSolids), 0);
+  ASSERT_EQ(grid->index().end(cell, ObstacleGrid::kHoles) - grid->index().begin(cell, ObstacleGrid::kHoles), 1);
+  EXPECT_EQ(*grid->index().begin(cell, ObstacleGrid::kHoles), 3u);
+  const RayCaster shared(grid), own(w);
+  EXPECT_EQ(shared.grid(), grid);
+  const RayHit a = shared.cast(ray(0, 0, 0.5, 0.0, 0.0), 20.0), b = own.cast(ray(0, 0, 0.5, 0.0, 0.0), 20.0);
+  EXPECT_EQ(a.kind, HitKind::Box);
+  EXPECT_EQ(a.range_m, b.range_m);
+  // Straight down into the hole at (0, -6) (layer 1 of the shared grid): the pit floor.
+  EXPECT_EQ(shared.cast(Ray3{Vec3(0, -6, 1), Vec3(0, 0, -1)}, 5.0).kind, HitKind::Hole);
+}
+
 }  // namespace
 }  // namespace ibis::world

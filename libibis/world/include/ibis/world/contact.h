@@ -2,9 +2,11 @@
 /// Robot-body contact and clearance with exact 2D geometry on the footprint rectangle, with a
 /// height test against each obstacle's vertical extent (overhangs below the robot's top count).
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "ibis/core/geometry.h"
+#include "ibis/world/obstacle_grid.h"
 #include "ibis/world/world.h"
 
 namespace ibis::world {
@@ -28,6 +30,8 @@ class ContactChecker {
   /// Keeps a reference to `world` (which must outlive it and not change). The queries are const but
   /// share a mutable visit stamp: use one checker per thread.
   explicit ContactChecker(const World& world, double cell_size_m = 2.0);
+  /// Uses a shared grid (one per world, also used by a RayCaster).
+  explicit ContactChecker(std::shared_ptr<const ObstacleGrid> grid);
   /// All obstacles that the footprint at X_WB overlaps (touching counts).
   [[nodiscard]] std::vector<Contact> contacts(const Pose2& X_WB, const Footprint& fp) const;
   [[nodiscard]] bool inContact(const Pose2& X_WB, const Footprint& fp) const;
@@ -36,19 +40,17 @@ class ContactChecker {
   [[nodiscard]] double clearance(const Pose2& X_WB, const Footprint& fp, double search_radius_m = 20.0) const;
 
  private:
-  /// Calls f(id) once for every obstacle registered in cells [ix0..ix1] x [iy0..iy1] (clamped).
+  /// Calls f(id) once for every obstacle (either layer) registered in cells [ix0..ix1] x [iy0..iy1].
   template <class F>
   void forCells(int ix0, int ix1, int iy0, int iy1, std::uint32_t mark, F&& f) const;
+  /// Calls f(id) for the obstacles outside the grid, then once for each one in the footprint's cells.
+  template <class F>
+  void forFootprintCells(double cx, double cy, double ex, double ey, F&& f) const;
   [[nodiscard]] std::uint32_t nextMark() const;
 
+  std::shared_ptr<const ObstacleGrid> grid_;
   const World& world_;
-  double cell_size_m_;
-  int nx_{0}, ny_{0};
-  double x0_{0.0}, y0_{0.0};
-  // Obstacle ids: (kind << 28) | index with kind 1 box, 2 cylinder, 3 hole (as Contact::kind).
-  std::vector<std::vector<std::uint32_t>> cells_;
-  std::vector<std::uint32_t> outside_;
-  std::vector<std::uint32_t> stamp_offset_;  ///< first flat stamp slot per kind (index 1..3)
+  const GridIndex& index_;
   mutable std::vector<std::uint32_t> stamp_;  ///< visit marks (not thread safe: one checker per thread)
   mutable std::uint32_t stamp_counter_{0};
 };

@@ -21,6 +21,20 @@
 
 namespace ibis::world {
 
+namespace detail {
+/// Narrows [t_lo, t_hi] by the slab lo <= o + t d <= hi (a direction below 1e-12 is parallel);
+/// false when the interval becomes empty.
+inline bool clipToSlab(double o, double d, double lo, double hi, double& t_lo, double& t_hi) {
+  if (std::abs(d) < 1e-12) return o >= lo && o <= hi;
+  const double inv = 1.0 / d;
+  double t1 = (lo - o) * inv, t2 = (hi - o) * inv;
+  if (t1 > t2) std::swap(t1, t2);
+  t_lo = std::max(t_lo, t1);
+  t_hi = std::min(t_hi, t2);
+  return t_lo <= t_hi;
+}
+}  // namespace detail
+
 struct Aabb {
   double x_min_m{0.0}, x_max_m{0.0}, y_min_m{0.0}, y_max_m{0.0};
 };
@@ -83,16 +97,6 @@ class GridIndex {
   [[nodiscard]] static int clampCell(double f, int lo, int hi) {
     return static_cast<int>(std::clamp(std::floor(f), static_cast<double>(lo), static_cast<double>(hi)));
   }
-  /// Narrows [t_lo, t_hi] by lo <= o + t d <= hi; false when empty.
-  static bool clip(double o, double d, double lo, double hi, double& t_lo, double& t_hi) {
-    if (std::abs(d) < kTinyDir) return o >= lo && o <= hi;
-    const double inv = 1.0 / d;
-    double t1 = (lo - o) * inv, t2 = (hi - o) * inv;
-    if (t1 > t2) std::swap(t1, t2);
-    t_lo = std::max(t_lo, t1);
-    t_hi = std::min(t_hi, t2);
-    return t_lo <= t_hi;
-  }
   static constexpr double kTinyDir = 1e-12;
 
   double cell_m_{1.0}, inv_cell_{1.0};
@@ -107,7 +111,7 @@ class GridIndex {
 template <class F>
 void GridIndex::walkLine(double ox, double oy, double dx, double dy, double t_a, double t_b, F&& visit) const {
   const double gx1 = x0_ + nx_ * cell_m_, gy1 = y0_ + ny_ * cell_m_;
-  if (!clip(ox, dx, x0_, gx1, t_a, t_b) || !clip(oy, dy, y0_, gy1, t_a, t_b)) return;
+  if (!detail::clipToSlab(ox, dx, x0_, gx1, t_a, t_b) || !detail::clipToSlab(oy, dy, y0_, gy1, t_a, t_b)) return;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   int ix = clampCell((ox + t_a * dx - x0_) * inv_cell_, 0, nx_ - 1);
   int iy = clampCell((oy + t_a * dy - y0_) * inv_cell_, 0, ny_ - 1);
