@@ -2,9 +2,14 @@
 // world and in the 1000-obstacle field (cost should not grow with the obstacle count), against
 // the same 108 rays (101 scanner beams + 7 rangefinders) through Bullet's rayTest and MRPT's
 // COpenGLScene::traceRay. Poses cycle along the start->goal route so no cache flatters a pose.
+//  - BM_IbisRayCast_108_*: the 108 rays one by one (RayCaster::cast);
+//  - BM_IbisRayFan_108_*: as the sensor suite casts them (the scanner's 101 as one fan, castFan);
+//  - lower bounds of a sample: BM_IbisRayFan_108_Empty (the same rays over bare ground: one
+//    ray-plane intersection each) and BM_ScannerNoise_101 (the 101 Gaussian draws of one scan).
 // Run: bench_sensors --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -118,10 +123,73 @@ void BM_MrptTraceRay_108(benchmark::State& state) {
   rays108(state, paper(), [&](const Ray3& r, double m) { return mr.cast(r, m); });
 }
 
+// The 108 rays as the sensor suite casts them: the 101 scanner beams as one fan, the 7
+// rangefinders one by one.
+void rayFan108(benchmark::State& state, Fixture& fx) {
+  const SensorSuiteSpec& spec = fx.robot.sensors;
+  std::vector<Vec3> dirs_B;
+  const Eigen::Matrix3d R = spec.scanner.mount.rotation();
+  for (int i = 0; i < spec.scanner.beams; ++i) {
+    const double psi = spec.scanner.beamAngle(i);
+    dirs_B.push_back(R * Vec3(std::cos(psi), std::sin(psi), 0.0));
+  }
+  const std::optional<world::RayFan> fan = world::RayFan::make(dirs_B);
+  if (!fan) {
+    state.SkipWithError("the scanner is not a fan");
+    return;
+  }
+  std::vector<std::vector<Ray3>> rays(fx.poses.size());
+  std::vector<double> max_m;
+  for (std::size_t k = 0; k < fx.poses.size(); ++k) sensorRays(spec, fx.poses[k], rays[k], max_m);
+  const world::RayCaster rc(fx.world);
+  std::vector<Ray3> scan(dirs_B.size());
+  std::vector<world::RayHit> hits;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & 255;
+    const auto& rs = rays[k];
+    std::copy(rs.begin(), rs.begin() + static_cast<long>(scan.size()), scan.begin());
+    rc.castFan(*fan, fx.poses[k].yaw_rad, scan, spec.scanner.range_max_m, hits);
+    double sum = 0.0;
+    for (const auto& h : hits) sum += h.range_m;
+    for (std::size_t j = scan.size(); j < rs.size(); ++j) sum += rc.cast(rs[j], max_m[j]).range_m;
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["rays"] = static_cast<double>(rays[0].size());
+}
+
+Fixture& bareGround() {
+  static Fixture f = [] {
+    Fixture fx("maps/paper.yaml");
+    fx.world.boxes.clear();
+    fx.world.cylinders.clear();
+    return fx;
+  }();
+  return f;
+}
+
+void BM_IbisRayFan_108_Paper(benchmark::State& state) { rayFan108(state, paper()); }
+void BM_IbisRayFan_108_Field1000(benchmark::State& state) { rayFan108(state, field1000()); }
+void BM_IbisRayFan_108_Empty(benchmark::State& state) { rayFan108(state, bareGround()); }
+
+// The scanner's noise alone: 101 draws of its N(0, 1 cm) stream (Box-Muller, as SensorSuite).
+void BM_ScannerNoise_101(benchmark::State& state) {
+  Rng rng = Rng(1).child("sensor/scanner");
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (int i = 0; i < 101; ++i) sum += rng.gaussian(0.0, 0.01);
+    benchmark::DoNotOptimize(sum);
+  }
+}
+
 BENCHMARK(BM_SensorSample_Paper);
 BENCHMARK(BM_SensorSample_Field1000);
 BENCHMARK(BM_IbisRayCast_108_Paper);
 BENCHMARK(BM_IbisRayCast_108_Field1000);
+BENCHMARK(BM_IbisRayFan_108_Paper);
+BENCHMARK(BM_IbisRayFan_108_Field1000);
+BENCHMARK(BM_IbisRayFan_108_Empty);
+BENCHMARK(BM_ScannerNoise_101);
 BENCHMARK(BM_BulletRayTest_108);
 BENCHMARK(BM_MrptTraceRay_108);
 

@@ -94,7 +94,7 @@ class Ekf final : public mrpt::bayes::CKalmanFilterCapable<6, 2, 0, 3, double> {
     u_[2] = tau_s;
     do_predict_ = true;
     obs_ = Obs::None;
-    runOneKalmanIteration();
+    predictOnly();
   }
   /// Returns false when the gate rejected the fix.
   bool updateGps(double e_m, double n_m, double sigma_m, double gate_chi2) {
@@ -116,6 +116,28 @@ class Ekf final : public mrpt::bayes::CKalmanFilterCapable<6, 2, 0, 3, double> {
     r_ = sigma_rad * sigma_rad;  // small angles: chord ~= arc
     gate_chi2_ = 0.0;
     runOneKalmanIteration();
+  }
+
+  /// A prediction-only iteration: the prediction stage of runOneKalmanIteration() (kfEKFNaive,
+  /// analytic transition Jacobian, no landmarks: the same expressions in the same order, so the
+  /// same bits), without its observation stage. With nothing to observe that stage changes no
+  /// state, but it predicts the observation and its covariance and formats a debug line
+  /// (MRPT_LOG_DEBUG(mrpt::format(...)), unconditional): most of the cost of a prediction.
+  void predictOnly() {
+    KFArray_ACT u;
+    OnGetAction(u);
+    KFArray_VEH xv(&m_xkk[0]);
+    bool skip = false;
+    OnTransitionModel(u, xv, skip);
+    KFMatrix_VxV dfv_dxv;
+    OnTransitionJacobian(dfv_dxv);
+    KFMatrix_VxV Q;
+    OnTransitionNoise(Q);
+    m_pkk.asEigen().template block<6, 6>(0, 0) =
+        Q.asEigen() + dfv_dxv.asEigen() * m_pkk.template block<6, 6>(0, 0) * dfv_dxv.asEigen().transpose();
+    for (std::size_t i = 0; i < 6; i++) m_xkk[i] = xv[i];
+    OnNormalizeStateVector();  // runOneKalmanIteration normalises after the prediction stage
+    OnNormalizeStateVector();  // and again at the end of the iteration (wrapAngle is not idempotent in bits)
   }
 
   [[nodiscard]] double x(int i) const { return m_xkk[i]; }

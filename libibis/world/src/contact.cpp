@@ -154,6 +154,13 @@ double ContactChecker::clearance(const Pose2& X_WB, const Footprint& fp, double 
   const detail::OrientedRect r = footprintRect(X_WB, fp);
   double best = search_radius_m;
   auto test = [&](std::uint32_t id) { best = std::min(best, distanceTo(*grid_, id, r, fp.height_m)); };
+  // A world of a few obstacles: testing them all is cheaper than walking rings of cells (and
+  // gives the same minimum: the rings only skip obstacles farther than it).
+  constexpr std::uint32_t kScanAll = 32;
+  if (grid_->size() <= kScanAll) {
+    for (std::uint32_t id = 0; id < grid_->size() && best > 0.0; ++id) test(id);
+    return best <= 0.0 ? 0.0 : std::min(best, search_radius_m);
+  }
   for (int layer = 0; layer < GridIndex::kLayers; ++layer)
     for (std::uint32_t id : index_.outside(layer)) test(id);
   if (best <= 0.0) return 0.0;

@@ -282,6 +282,56 @@ TEST(GpsInsEkf, IgnoresInvalidAndStaleReadingsAndGatesOutliers) {
   EXPECT_GT(loc.estimate().x_m, 0.0);
 }
 
+TEST(GpsInsEkf, OnePredictionMatchesTheModelWorkedByHand) {
+  // One odometry step of d = 0.05 m with the gyro integrating theta over tau = 0.02 s: the state
+  // moves along the chord at the mid heading and P = F P0 F' + Q, with F and Q written out here
+  // from the model documented in gps_ins_ekf.h (no GPS or compass: a prediction only).
+  LocalisationParams p;
+  p.gyro_noise_std_radps = 0.002;
+  SensorSuiteSpec spec;
+  spec.imu.rate_hz = 100.0;
+  const Pose2 X0{2.0, -1.0, 0.4};
+  GpsInsLocaliser loc(p, spec, GeodeticOrigin{}, X0);
+  SensorFrame f;
+  f.odometry.t_s = 0.0;
+  f.imu.t_s = 0.0;
+  f.imu.gyro_z_radps = 0.3;
+  loc.update(f, 0.0);
+  const double d = 0.05, tau = 0.02, w = 0.3;
+  f.imu.t_s = 0.01;
+  loc.update(f, 0.01);
+  f.imu.t_s = 0.02;
+  f.odometry.t_s = 0.02;
+  f.odometry.X_OB = {d, 0.0, 0.0};
+  loc.update(f, 0.02);
+  ASSERT_EQ(loc.counters().predictions, 1);
+
+  const double theta = w * tau, mid = X0.yaw_rad + 0.5 * theta, c = std::cos(mid), s = std::sin(mid);
+  EXPECT_NEAR(loc.estimate().x_m, X0.x_m + d * c, 1e-12);
+  EXPECT_NEAR(loc.estimate().y_m, X0.y_m + d * s, 1e-12);
+  EXPECT_NEAR(loc.estimate().yaw_rad, X0.yaw_rad + theta, 1e-12);
+  Eigen::Matrix<double, 6, 6> P0 = Eigen::Matrix<double, 6, 6>::Zero(), F = Eigen::Matrix<double, 6, 6>::Identity();
+  P0.diagonal() << std::pow(p.initial_position_std_m, 2), std::pow(p.initial_position_std_m, 2),
+      std::pow(p.initial_yaw_std_rad, 2), std::pow(p.initial_gyro_bias_std_radps, 2),
+      std::pow(p.initial_odometry_scale_std, 2), std::pow(p.initial_gyro_scale_std, 2);
+  // d/d[yaw, bias, odometry scale, gyro scale] of x, y (through mid and d) and yaw.
+  F(0, 2) = -d * s, F(1, 2) = d * c;
+  F(0, 3) = 0.5 * d * s * tau, F(1, 3) = -0.5 * d * c * tau, F(2, 3) = -tau;
+  F(0, 4) = d * c, F(1, 4) = d * s;
+  F(0, 5) = -0.5 * d * s * theta, F(1, 5) = 0.5 * d * c * theta, F(2, 5) = theta;
+  Eigen::Matrix<double, 6, 6> Q = Eigen::Matrix<double, 6, 6>::Zero();
+  const double va = std::pow(p.odometry_along_std_m_per_sqrt_m, 2) * d, vc = std::pow(p.odometry_cross_std_m_per_sqrt_m, 2) * d;
+  Q(0, 0) = c * c * va + s * s * vc + 1e-12;
+  Q(1, 1) = s * s * va + c * c * vc + 1e-12;
+  Q(0, 1) = Q(1, 0) = c * s * (va - vc);
+  Q(2, 2) = 0.002 * 0.002 / 100.0 * tau + std::pow(p.yaw_process_std_rad_per_sqrt_rad, 2) * theta + 1e-12;
+  const Eigen::Matrix<double, 6, 6> P = F * P0 * F.transpose() + Q;
+  const Eigen::Matrix3d got = loc.covariance();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(got(i, j), P(i, j), 1e-12 * P.diagonal().maxCoeff()) << i << "," << j;
+  EXPECT_GT(got(2, 2), P0(2, 2));  // the heading uncertainty grew
+}
+
 TEST(GpsInsEkf, IdealModeReturnsGroundTruth) {
   LocalisationParams p;
   p.mode = LocalisationMode::Ideal;
