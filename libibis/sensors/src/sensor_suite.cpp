@@ -179,6 +179,8 @@ SensorSuite::SensorSuite(const SensorSuiteSpec& spec, const world::World& world,
 
 SensorSuite::~SensorSuite() = default;
 
+const std::shared_ptr<const world::ObstacleGrid>& SensorSuite::obstacleGrid() const { return impl_->grid; }
+
 SensorFrame SensorSuite::makeFrame() const {
   SensorFrame f;
   f.scan.range_m.assign(spec_.scanner.beams, spec_.scanner.range_max_m);

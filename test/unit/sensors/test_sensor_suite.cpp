@@ -117,6 +117,36 @@ TEST(Scanner, BoxInFrontIsReadByTheCentreBeam) {
   EXPECT_NEAR(f.scan.range_m[100], 0.70 / (std::sin(p) * std::cos(50 * kDeg)), 1e-9);
 }
 
+TEST(Scanner, UpsideDownMountIsCastRayByRayAndReadsTheMirroredScan) {
+  // Rolled 180 deg, the fan turns clockwise: not a RayFan, so the suite casts its beams one by
+  // one. Level, it must read beam i where the upright scanner reads beam n-1-i, obstacles and
+  // misses alike, through the suite's one obstacle grid (which a contact checker can share).
+  world::World w = openWorld();
+  w.boxes.push_back(box({1.0, 7.0}, {4.0, 1.0}, 2.0));
+  w.cylinders.push_back({"c", {-2.0, 4.0}, 0.5, 0.0, 1.0});
+  SensorSuiteSpec up = quietSpec();
+  up.scanner.mount.pitch_rad = 0.0;
+  SensorSuiteSpec flipped = up;
+  flipped.scanner.mount.roll_rad = kPi;
+  SensorSuite a(up, w, Rng(1)), b(flipped, w, Rng(1));
+  SensorFrame fa = a.makeFrame(), fb = b.makeFrame();
+  a.sampleAll(at({1.0, 1.0, kPi / 2}), 0.0, fa);
+  b.sampleAll(at({1.0, 1.0, kPi / 2}), 0.0, fb);
+  const int n = up.scanner.beams;
+  int returns = 0;
+  for (int i = 0; i < n; ++i) {
+    EXPECT_EQ(fb.scan.valid[i], fa.scan.valid[n - 1 - i]) << i;
+    EXPECT_NEAR(fb.scan.range_m[i], fa.scan.range_m[n - 1 - i], 1e-9) << i;
+    returns += fa.scan.valid[i];
+  }
+  EXPECT_GT(returns, 20);  // the box and the cylinder
+  EXPECT_LT(returns, n);   // and misses
+  ASSERT_TRUE(a.obstacleGrid());
+  const world::ContactChecker shared(a.obstacleGrid());
+  EXPECT_TRUE(shared.inContact({1.0, 6.2, 0.0}, world::Footprint{}));  // body y up to 6.625 > 6.5
+  EXPECT_FALSE(shared.inContact({1.0, 4.0, 0.0}, world::Footprint{}));
+}
+
 TEST(Scanner, NoiseIsAddedAndClamped) {
   world::World w = openWorld();
   w.boxes.push_back(box({5.0, 0.0}, {1.0, 30.0}, 2.0));  // face at x = 4.5

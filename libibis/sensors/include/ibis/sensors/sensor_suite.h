@@ -1,7 +1,8 @@
 #pragma once
 /// Ideal IBIS sensors plus their noise, sampled from ground truth at each sensor's own rate.
-/// Scanner, rangefinders and radars cast exact 3D rays (world::RayCaster); bumpers test the
-/// front/rear strips of the body (world::ContactChecker); GPS converts ground truth ENU to WGS-84
+/// Scanner, rangefinders and radars cast exact 3D rays (world::RayCaster; the scanner and each
+/// radar as one fan); bumpers test the front/rear strips of the body (world::ContactChecker), both
+/// on one world::ObstacleGrid; GPS converts ground truth ENU to WGS-84
 /// with mrpt::topography; compass, inclinometers, IMU and encoder odometry come from the platform.
 /// Randomness: one stream per sensor, child of the run's stream, named "sensor/<name>".
 #include <memory>
@@ -26,6 +27,9 @@ class SensorSuite {
   /// Samples every sensor now, regardless of rates (benchmarks, tests).
   void sampleAll(const robot::PlatformState& truth, double t_s, SensorFrame& frame);
   [[nodiscard]] const SensorSuiteSpec& spec() const { return spec_; }
+  /// The world's obstacle grid that the suite's rays and bumpers use: a body-contact checker of
+  /// the same world can share it (world::ContactChecker(grid)).
+  [[nodiscard]] const std::shared_ptr<const world::ObstacleGrid>& obstacleGrid() const;
   /// A frame with every vector sized for this suite.
   [[nodiscard]] SensorFrame makeFrame() const;
 
