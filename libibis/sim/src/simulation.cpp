@@ -8,7 +8,7 @@ Simulation::Simulation(const world::World& world, const sensors::RobotDescriptio
       robot_(robot),
       platform_(robot.platform, X_WB0),
       suite_(robot.sensors, world, run_rng),
-      contact_(world),
+      contact_(suite_.obstacleGrid()),  // one obstacle grid for the sensors and the body
       footprint_(robot.platform.footprint()),
       frame_(suite_.makeFrame()) {
   suite_.sample(platform_.state(), 0.0, frame_);
