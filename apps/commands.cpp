@@ -13,6 +13,8 @@ void registerCommands(CLI::App& app, Commands& commands) {
   addSweepCommand(app, commands);
   addCompareCommand(app, commands);
   addCalibrateCommand(app, commands);
+  addReplayCommand(app, commands);
+  addRawlogCommand(app, commands);
 }
 
 }  // namespace ibis::apps

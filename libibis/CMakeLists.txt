@@ -24,6 +24,7 @@
 #   experiment    experiment files, the closed-loop runner, drives, comparisons, provenance
 #   sweep         sensitivity sweeps
 #   calibration   least-squares fit of the unpublished gains (Ceres)
+#   replay        MRPT rawlogs read into sensor frames, open-loop replay of the controller, fault injection into logs
 #   inputs        every kind of user file, recognised and validated (ibis validate)
 
 function(ibis_module name)
@@ -64,4 +65,7 @@ ibis_module(experiment PUBLIC ibis_sim ibis_control ibis_teleop ibis_metrics ibi
 target_compile_definitions(ibis_experiment PRIVATE IBIS_VERSION="${PROJECT_VERSION}" IBIS_GIT_REVISION="${IBIS_GIT_REVISION}")
 ibis_module(sweep PUBLIC ibis_experiment PRIVATE ibis_io)
 ibis_module(calibration PUBLIC ibis_experiment PRIVATE ibis_io Ceres::ceres)
-ibis_module(inputs PUBLIC ibis_core PRIVATE ibis_sweep ibis_experiment ibis_teleop ibis_io)
+find_package(ZLIB REQUIRED)
+ibis_module(replay PUBLIC ibis_experiment
+                   PRIVATE ibis_io mrpt::obs mrpt::io mrpt::nav mrpt::kinematics mrpt::maps ZLIB::ZLIB)
+ibis_module(inputs PUBLIC ibis_core PRIVATE ibis_sweep ibis_experiment ibis_teleop ibis_replay ibis_io)

@@ -4,6 +4,7 @@
 #include <mrpt/io/CFileGZOutputStream.h>
 #include <mrpt/obs/CObservation.h>
 #include <mrpt/obs/CObservationComment.h>
+#include <mrpt/obs/CObservationRawDAQ.h>
 #include <mrpt/serialization/CArchive.h>
 
 #include <stdexcept>
@@ -45,22 +46,46 @@ void RawlogWriter::write(const ObservationPtr& obs) {
 }
 
 void RawlogWriter::writeFrame(const SensorFrame& f, const SensorSuiteSpec& spec, const Pose2& X_WB_truth, double t_s) {
-  if (f.scan.fresh) write(toScanObservation(f.scan, spec.scanner));
+  // The step record (kStepRecordLabel) keeps what the stock classes round: the time of every
+  // observation of the frame and, in its order, the scan's and the rangefinders' ranges and the
+  // odometry pose in double precision.
+  auto rec = ::mrpt::obs::CObservationRawDAQ::Create();
+  rec->sensorLabel = kStepRecordLabel;
+  rec->timestamp = ::mrpt::Clock::fromDouble(kRawlogEpochUnix_s + t_s);
+  auto& times = rec->CNTRIN_double;
+  auto& values = rec->AIN_double;
+  times = {t_s, f.t_s};
+  auto put = [&](const ObservationPtr& o, double sample_t_s) {
+    write(o);
+    times.push_back(sample_t_s);
+  };
+  if (f.scan.fresh) {
+    put(toScanObservation(f.scan, spec.scanner), f.scan.t_s);
+    values.insert(values.end(), f.scan.range_m.begin(), f.scan.range_m.end());
+  }
   bool any_range = false;
   for (const auto& r : f.ranges) any_range = any_range || r.fresh;
-  if (any_range) write(detail::makeRangeObservation(f.ranges, spec.rangefinders, t_s, true));
+  if (any_range) {
+    put(detail::makeRangeObservation(f.ranges, spec.rangefinders, t_s, true), t_s);
+    for (const auto& r : f.ranges)
+      if (r.fresh) values.push_back(r.range_m);
+  }
   bool any_radar = false;
   for (const auto& r : f.radars) any_radar = any_radar || r.fresh;
-  if (any_radar) write(toRadarObservation(f.radars, spec.radars, t_s));
+  if (any_radar) put(toRadarObservation(f.radars, spec.radars, t_s), t_s);
   bool any_bumper = false;
   for (const auto& b : f.bumpers) any_bumper = any_bumper || b.fresh;
-  if (any_bumper) write(toBumperObservation(f.bumpers, spec.bumpers, t_s));
-  if (f.gps.fresh) write(toGpsObservation(f.gps, spec.gps));
-  if (f.compass.fresh) write(toCompassObservation(f.compass, spec.compass));
-  if (f.inclinometer.fresh) write(toInclinometerObservation(f.inclinometer, spec.inclinometer));
-  if (f.imu.fresh) write(toImuObservation(f.imu, spec.imu));
-  if (f.odometry.fresh) write(toOdometryObservation(f.odometry, spec.odometry));
-  write(toGroundTruthObservation(X_WB_truth, t_s));
+  if (any_bumper) put(toBumperObservation(f.bumpers, spec.bumpers, t_s), t_s);
+  if (f.gps.fresh) put(toGpsObservation(f.gps, spec.gps), f.gps.t_s);
+  if (f.compass.fresh) put(toCompassObservation(f.compass, spec.compass), f.compass.t_s);
+  if (f.inclinometer.fresh) put(toInclinometerObservation(f.inclinometer, spec.inclinometer), f.inclinometer.t_s);
+  if (f.imu.fresh) put(toImuObservation(f.imu, spec.imu), f.imu.t_s);
+  if (f.odometry.fresh) {
+    put(toOdometryObservation(f.odometry, spec.odometry), f.odometry.t_s);
+    values.insert(values.end(), {f.odometry.X_OB.x_m, f.odometry.X_OB.y_m, f.odometry.X_OB.yaw_rad});
+  }
+  put(toGroundTruthObservation(X_WB_truth, t_s), t_s);
+  write(rec);
 }
 
 }  // namespace ibis::interop

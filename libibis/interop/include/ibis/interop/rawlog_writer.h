@@ -13,6 +13,13 @@
 
 namespace ibis::interop {
 
+/// Label of the step record writeFrame() appends to every frame: a CObservationRawDAQ whose
+/// CNTRIN_double holds [step time t_s, the frame's clock, the sample time of each observation of
+/// the frame in order] and whose AIN_double holds, in the same order, the double-precision values
+/// the stock classes store rounded (scan ranges, rangefinder ranges, odometry x, y, yaw). Other
+/// MRPT programs ignore it; `ibis replay` reads it to reproduce the run exactly.
+inline constexpr const char* kStepRecordLabel = "ibis_step";
+
 class RawlogWriter {
  public:
   /// Opens (truncates) `path` and writes the comment. Throws std::runtime_error when the file
@@ -25,7 +32,7 @@ class RawlogWriter {
   void write(const ObservationPtr& obs);
   /// Writes the readings of `frame` that are fresh (scan, one CObservationRange for the fresh
   /// rangefinders (sensorID = index in spec.rangefinders), radars, bumpers, GPS, compass, inclinometer, IMU, odometry) and the
-  /// ground-truth pose (label "GT_POSE") at t_s.
+  /// ground-truth pose (label "GT_POSE") at t_s, then the step record (kStepRecordLabel).
   void writeFrame(const SensorFrame& frame, const SensorSuiteSpec& spec, const Pose2& X_WB_truth, double t_s);
   /// Observations written so far (the leading comment not counted).
   [[nodiscard]] std::size_t count() const { return count_; }
