@@ -40,6 +40,7 @@ ibis_unit_tests(sim ibis_sim ibis_io)
 ibis_unit_tests(experiment ibis_experiment ibis_sweep ibis_io mrpt::nav)
 ibis_unit_tests(sweep ibis_sweep ibis_io)
 ibis_unit_tests(calibration ibis_calibration ibis_io)
+ibis_unit_tests(replay ibis_replay ibis_experiment ibis_io mrpt::obs mrpt::io mrpt::nav)
 
 # Module isolation: the controller's include path holds only core and io (and what they use), so
 # a controller source cannot include the world, the robot, the simulated sensors or the fault

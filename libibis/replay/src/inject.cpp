@@ -125,10 +125,15 @@ void Injector::rewriteRecord(CObservationRawDAQ& rec, const std::vector<bool>& k
         const auto* s = dynamic_cast<const CObservation2DRangeScan*>(o.get());
         for (std::size_t k = 0; k < n; ++k) {
           double v = rec.AIN_double[off + k];
-          if (s != nullptr && n == delivered_.scan.range_m.size()) v = delivered_.scan.range_m[k];
+          // Only what the schedule changed: the rest keeps the record's full precision.
+          if (s != nullptr && n == delivered_.scan.range_m.size() &&
+              delivered_.scan.range_m[k] != ideal_.scan.range_m[k])
+            v = delivered_.scan.range_m[k];
           if (const auto* r = dynamic_cast<const CObservationRange*>(o.get())) {
             const std::size_t id = r->sensedData[k].sensorID;
-            if (id < delivered_.ranges.size() && delivered_.ranges[id].fresh) v = delivered_.ranges[id].range_m;
+            if (id < delivered_.ranges.size() && delivered_.ranges[id].fresh &&
+                delivered_.ranges[id].range_m != ideal_.ranges[id].range_m)
+              v = delivered_.ranges[id].range_m;
           }
           values.push_back(v);
         }

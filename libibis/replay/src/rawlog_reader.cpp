@@ -92,7 +92,7 @@ bool looksLikeMrptHeader(const unsigned char* p, std::size_t n) {
   if (len < 2 || len > 120 || n < 1 + len) return false;
   for (std::size_t i = 1; i <= len; ++i)
     if (!(std::isalnum(p[i]) != 0 || p[i] == '_' || p[i] == ':')) return false;
-  return std::isupper(p[1]) != 0;
+  return std::isalpha(p[1]) != 0;
 }
 
 }  // namespace

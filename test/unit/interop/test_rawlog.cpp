@@ -166,6 +166,17 @@ void checkObservation(const CObservation& o, const SensorSuiteSpec& spec, double
     EXPECT_TRUE(od->hasVelocities);
     EXPECT_DOUBLE_EQ(od->velocityLocal.vx, 0.8);
     EXPECT_DOUBLE_EQ(od->velocityLocal.omega, -0.2);
+  } else if (const auto* rec = dynamic_cast<const ::mrpt::obs::CObservationRawDAQ*>(&o);
+             rec != nullptr && rec->sensorLabel == kStepRecordLabel) {
+    // [step time, frame clock, then the 10 observations' sample times]; values: 101 scan ranges,
+    // 7 rangefinder ranges, odometry x, y, yaw, all in double precision.
+    ASSERT_EQ(rec->CNTRIN_double.size(), 12u);
+    EXPECT_EQ(rec->CNTRIN_double[0], t);
+    for (std::size_t i = 1; i < rec->CNTRIN_double.size(); ++i) EXPECT_EQ(rec->CNTRIN_double[i], t) << i;
+    ASSERT_EQ(rec->AIN_double.size(), 101u + 7u + 3u);
+    EXPECT_EQ(rec->AIN_double[0], makeFrame(spec, t).scan.range_m[0]);
+    EXPECT_EQ(rec->AIN_double[101 + 7], 1.0 + t);
+    EXPECT_EQ(rec->AIN_double[101 + 7 + 2], 0.1);
   } else if (const auto* daq = dynamic_cast<const ::mrpt::obs::CObservationRawDAQ*>(&o)) {
     ASSERT_EQ(daq->DIN.size(), 2u);
     if (daq->sensorLabel == "radars") {
@@ -189,9 +200,10 @@ void checkObservation(const CObservation& o, const SensorSuiteSpec& spec, double
 const std::vector<std::string> kFrameClasses = {
     "CObservation2DRangeScan", "CObservationRange", "CObservationRawDAQ",   "CObservationRawDAQ",
     "CObservationGPS",         "CObservationIMU",   "CObservationIMU",      "CObservationIMU",
-    "CObservationOdometry",    "CObservationRobotPose"};
+    "CObservationOdometry",    "CObservationRobotPose", "CObservationRawDAQ"};
 const std::vector<std::string> kFrameLabels = {"scanner", "rangefinders", "radars",   "bumpers",  "gps",
-                                               "compass", "inclinometer", "imu",      "odometry", "GT_POSE"};
+                                               "compass", "inclinometer", "imu",      "odometry", "GT_POSE",
+                                               kStepRecordLabel};
 const std::vector<double> kTimes = {0.0, 0.05, 3725.25};
 
 TEST(Rawlog, WrittenFramesReadBackWithCRawlog) {
@@ -262,11 +274,11 @@ TEST(Rawlog, OnlyFreshReadingsAreWritten) {
   {
     RawlogWriter w(path, "");
     w.writeFrame(f, spec, Pose2{}, 1.0);
-    EXPECT_EQ(w.count(), 7u);  // range, bumpers, compass, inclinometer, imu, odometry, GT
+    EXPECT_EQ(w.count(), 8u);  // range, bumpers, compass, inclinometer, imu, odometry, GT, step record
   }
   ::mrpt::obs::CRawlog rl;
   ASSERT_TRUE(rl.loadFromRawLogFile(path));
-  ASSERT_EQ(rl.size(), 7u);
+  ASSERT_EQ(rl.size(), 8u);
   const auto r = std::dynamic_pointer_cast<::mrpt::obs::CObservationRange>(rl.getAsObservation(0));
   ASSERT_TRUE(r);
   ASSERT_EQ(r->sensedData.size(), 2u);
