@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what ibis needs on Debian 12 (run as root), idempotently: a second run with everything
 # present only checks (a few hundred ms) and installs nothing.
-#   - Debian packages (apt-get) listed below
+#   - Debian packages (apt-get) listed below (mrpt-common: the recorded datasets the replay tests use)
 #   - Python packages of scripts/requirements.txt into the virtual environment .venv/
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,6 +15,7 @@ APT_PACKAGES=(
   liboctomap-dev octomap-tools libeigen3-dev libceres-dev libbullet-dev
   libgtest-dev libbenchmark-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   python3 python3-venv python3-pip
+  zlib1g-dev mrpt-common
 )
 
 missing=()

@@ -73,7 +73,7 @@ if(benchmark_FOUND)
   foreach(b ${bench_srcs})
     get_filename_component(n ${b} NAME_WE)
     add_executable(${n} ${b})
-    target_link_libraries(${n} PRIVATE ibis_experiment ibis_planning ibis_io ibis_test_support benchmark::benchmark mrpt::nav
+    target_link_libraries(${n} PRIVATE ibis_experiment ibis_replay ibis_planning ibis_io ibis_test_support benchmark::benchmark mrpt::nav
                           mrpt::opengl ${BULLET_LIBRARIES})
     target_include_directories(${n} PRIVATE ${BULLET_INCLUDE_DIRS})
     target_compile_definitions(${n} PRIVATE IBIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

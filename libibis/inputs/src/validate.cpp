@@ -7,18 +7,52 @@
 #include "ibis/experiment/experiment_spec.h"
 #include "ibis/sweep/sweep.h"
 #include "ibis/io/yaml.h"
+#include "ibis/replay/label_map.h"
+#include "ibis/replay/recorded_log.h"
 #include "ibis/sensors/robot_file.h"
 #include "ibis/world/world.h"
 
 namespace ibis::inputs {
 
+namespace {
+
+/// Reads the whole rawlog with MRPT's deserializer: entries, format, time span, classes.
+std::string validateRawlog(const std::string& path) {
+  const replay::RecordedLog log = replay::readRecordedLog(path, SensorSuiteSpec{}, replay::LabelMap{"none", {}});
+  if (log.end != replay::ReadEnd::Complete)
+    throw ConfigError(Where{path, 0, ""}, "MRPT rawlog, " + std::string(replay::toString(log.end)) + ": " +
+                                             log.end_message);
+  return "MRPT rawlog: " + std::to_string(log.entries) + " entries (" + log.format + "), " +
+         std::to_string(log.found.size()) + " observation classes/labels, " + std::to_string(log.duration_s) + " s" +
+         (log.exact ? ", ibis step records" : "");
+}
+
+std::string validateLabelMap(const io::Node& root, const std::string& path) {
+  if (const auto robot = root.find("robot")) {
+    const sensors::RobotDescription r = sensors::loadRobot(root.resolvePath(robot->asString()));
+    const replay::LabelMap m = replay::loadLabelMap(path, r.sensors);
+    return "label map: " + std::to_string(m.bindings.size()) + " bindings onto robot '" + r.name + "'";
+  }
+  return "label map: " + std::to_string(replay::checkLabelMapSyntax(path)) +
+         " bindings (sensor names checked against the robot of a replay)";
+}
+
+}  // namespace
+
 std::string validateFile(const std::string& path) {
+  switch (replay::sniffFile(path)) {
+    case replay::FileKind::MrptRawlog: return validateRawlog(path);
+    case replay::FileKind::GzipOther:
+      throw ConfigError(Where{path, 0, ""}, "gzip data that is not an MRPT rawlog (or is corrupt)");
+    case replay::FileKind::Text: break;
+  }
   if (std::filesystem::path(path).extension() == ".csv") {
     const teleop::TeleopScript script = teleop::TeleopScript::loadFile(path);
     return "teleoperation script: " + std::to_string(script.size()) + " commands";
   }
   const io::Node root = io::Node::loadFile(path);
   root.expectMap();
+  if (root.has("bindings")) return validateLabelMap(root, path);
   if (root.has("factors") && root.has("experiment")) {
     const sweep::SweepSpec spec = sweep::loadSweep(path);
     return "sweep '" + spec.name + "': " + std::to_string(spec.episodes.size()) + " episodes";
@@ -44,7 +78,8 @@ std::string validateFile(const std::string& path) {
   }
   root.fail(
       "cannot tell what kind of ibis file this is: expected a world (obstacles/bounds), a robot "
-      "(platform/sensors), an experiment (world + robot) or controller parameters (control_rate_hz/weights/vfh/...)");
+      "(platform/sensors), an experiment (world + robot), controller parameters (control_rate_hz/weights/vfh/...), "
+      "a label map (bindings) or an MRPT rawlog");
 }
 
 }  // namespace ibis::inputs

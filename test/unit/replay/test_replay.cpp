@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <unistd.h>
 
 #include "ibis/experiment/closed_loop.h"
 #include "ibis/experiment/observers.h"

@@ -8,7 +8,8 @@ namespace ibis::inputs {
 /// ("world 'paper': 4 obstacles"). Throws ConfigError (file:line: key: message) on bad input,
 /// including a file whose kind cannot be recognised.
 /// Kinds: world (has `obstacles` or `bounds`), robot (`platform` or `sensors`),
-/// experiment (`world` and `robot`), controller parameters (`control_rate_hz`, `weights`, `vfh`, ...), teleoperation script (*.csv).
+/// experiment (`world` and `robot`), controller parameters (`control_rate_hz`, `weights`, `vfh`, ...), teleoperation script (*.csv),
+/// label map (`bindings`), MRPT rawlog (recognised by content: gzip or MRPT's serialization header).
 [[nodiscard]] std::string validateFile(const std::string& path);
 
 }  // namespace ibis::inputs
