@@ -25,7 +25,7 @@ int inject(const RawlogArgs& a) {
   const replay::LabelMap labels = labelsFor(a, robot.sensors);
   const replay::RecordedLog log = replay::readRecordedLog(a.log, robot.sensors, labels);
   const std::vector<faults::FaultSpec> faults = replay::loadFaultFile(a.faults, robot.sensors, log);
-  const replay::InjectStats s = replay::injectRawlog(a.log, robot.sensors, labels, faults, a.seed, a.out);
+  const replay::InjectStats s = replay::injectRawlog(a.log, robot.sensors, labels, faults, replay::logOrigin(log), a.seed, a.out);
   const std::filesystem::path p(a.out);
   const std::string ledger = (p.parent_path() / (p.stem().string() + "_ledger.csv")).string();
   io::writeFileAtomically(ledger, s.ledger_csv);

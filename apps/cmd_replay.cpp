@@ -46,6 +46,7 @@ int runReplayCommand(const ReplayArgs& a) {
   const replay::RecordedLog log = replay::readRecordedLog(a.log, sensors, labels);
   requireSomeMatch(log, a.robot.empty() ? a.experiment : a.robot);
   if (!a.faults.empty()) setup.injected = replay::loadFaultFile(a.faults, sensors, log);
+  for (const std::string& w : replay::rateWarnings(log, sensors)) std::cerr << "warning: " << w << "\n";
 
   const std::string out = a.out.empty() ? "runs/replay_" + std::filesystem::path(a.log).stem().string() : a.out;
   io::createDirectories(out);

@@ -29,9 +29,8 @@ constexpr double kSameTime_s = 1e-6;
 class Injector {
  public:
   Injector(const SensorSuiteSpec& sensors, const LabelMap& labels, const std::vector<faults::FaultSpec>& faults,
-           std::uint64_t seed)
-      : sensors_(sensors), codec_(sensors, labels),
-        injector_(faults, sensors, GeodeticOrigin{}, Rng(seed).child("replay")) {
+           const GeodeticOrigin& origin, std::uint64_t seed)
+      : sensors_(sensors), codec_(sensors, labels), injector_(faults, sensors, origin, Rng(seed).child("replay")) {
     ideal_.scan.range_m.assign(static_cast<std::size_t>(sensors.scanner.beams), sensors.scanner.range_max_m);
     ideal_.scan.valid.assign(ideal_.scan.range_m.size(), 0);
     ideal_.ranges.resize(sensors.rangefinders.size());
@@ -64,7 +63,8 @@ class Injector {
 
 void Injector::add(const RawlogEntry& e) {
   ++stats.entries_in;
-  auto one = [&](const CObservation& o) {
+  // A step closes when an entry's first observation is at another time (a sensory frame is one step).
+  auto one = [&](const CObservation& o, bool first) {
     if (o.sensorLabel == kStepRecordLabel && dynamic_cast<const CObservationRawDAQ*>(&o) != nullptr) {
       records_ = true;
       const auto& rec = dynamic_cast<const CObservationRawDAQ&>(o);
@@ -74,16 +74,20 @@ void Injector::add(const RawlogEntry& e) {
     const std::optional<double> u = unixTime(o.timestamp);
     if (u && !t0_unix_) t0_unix_ = *u;
     const double t = u ? *u - *t0_unix_ : last_t_;
-    if (!records_ && step_t_ && std::abs(t - *step_t_) > kSameTime_s) flush();
+    if (first && !records_ && step_t_ && std::abs(t - *step_t_) > kSameTime_s) flush();
     if (!step_t_) step_t_ = t;
     last_t_ = t;
     observe(o, t);
   };
   if (auto o = std::dynamic_pointer_cast<CObservation>(e.object)) {
-    one(*o);
+    one(*o, true);
   } else if (auto sf = std::dynamic_pointer_cast<CSensoryFrame>(e.object)) {
-    for (const auto& so : *sf)
-      if (so) one(*so);
+    bool first = true;
+    for (const auto& so : *sf) {
+      if (!so) continue;
+      one(*so, first);
+      first = false;
+    }
   } else if (auto acts = std::dynamic_pointer_cast<mrpt::obs::CActionCollection>(e.object)) {
     (void)acts;  // actions: odometry, which no fault applies to; copied unchanged
   }
@@ -94,7 +98,7 @@ void Injector::add(const RawlogEntry& e) {
 void Injector::observe(const CObservation& o, double t) { (void)codec_.decode(o, t, updates_, truth_); }
 
 bool Injector::encodeObservation(CObservation& o) {
-  if (!codec_.usesClass(shortClassName(o.GetRuntimeClass()->className))) return true;
+  if (!codec_.route(o).used_class) return true;
   mrpt::io::CMemoryStream before;
   mrpt::serialization::archiveFrom(before) << o;
   const bool keep = codec_.encode(o, ideal_, delivered_);
@@ -185,9 +189,10 @@ void Injector::flush() {
 }  // namespace
 
 InjectStats injectRawlog(const std::string& in_path, const SensorSuiteSpec& sensors, const LabelMap& labels,
-                         const std::vector<faults::FaultSpec>& faults, std::uint64_t seed, const std::string& out_path) {
+                         const std::vector<faults::FaultSpec>& faults, const GeodeticOrigin& origin, std::uint64_t seed,
+                         const std::string& out_path) {
   RawlogReader reader(in_path);
-  Injector inj(sensors, labels, faults, seed);
+  Injector inj(sensors, labels, faults, origin, seed);
   RawlogEntry e;
   while (reader.next(e)) inj.add(e);
   if (reader.entries() == 0) failUnreadable(reader);
@@ -208,6 +213,11 @@ InjectStats injectRawlog(const std::string& in_path, const SensorSuiteSpec& sens
   s.ledger_csv = inj.injector().ledger().toCsv();
   s.read_message = reader.message();
   return s;
+}
+
+GeodeticOrigin logOrigin(const RecordedLog& log) {
+  if (!log.first_fix) return GeodeticOrigin{};
+  return {log.first_fix->latitude_deg, log.first_fix->longitude_deg, log.first_fix->altitude_m};
 }
 
 }  // namespace ibis::replay

@@ -69,16 +69,31 @@ bool ObservationCodec::usesClass(const std::string& class_name) const {
   return false;
 }
 
+Route& ObservationCodec::route(const CObservation& obs) {
+  const void* id = obs.GetRuntimeClass();
+  for (auto& r : routes_)
+    if (r->class_id == id && r->label == obs.sensorLabel) return *r;
+  auto r = std::make_unique<Route>();
+  r->class_id = id;
+  r->label = obs.sensorLabel;
+  r->class_name = shortClassName(obs.GetRuntimeClass()->className);
+  r->key = r->class_name + " '" + r->label + "'";
+  r->used_class = usesClass(r->class_name);
+  for (std::size_t i = 0; i < labels_.bindings.size(); ++i)
+    if (matches(labels_.bindings[i], r->class_name, r->label)) r->bindings.push_back(i);
+  routes_.push_back(std::move(r));
+  return *routes_.back();
+}
+
 bool ObservationCodec::matches(const Binding& b, const std::string& class_name, const std::string& label) const {
   return b.class_name == class_name && (b.label.empty() || b.label == label);
 }
 
 int ObservationCodec::decode(const CObservation& obs, double t_s, std::vector<Update>& out,
                              std::optional<Pose2>& truth) {
-  const std::string cls = shortClassName(obs.GetRuntimeClass()->className);
   int taken = 0;
-  for (const Binding& b : labels_.bindings) {
-    if (!matches(b, cls, obs.sensorLabel)) continue;
+  for (std::size_t i : route(obs).bindings) {
+    const Binding& b = labels_.bindings[i];
     if (b.ground_truth) {
       if (const auto* p = as<CObservationRobotPose>(obs)) {
         truth = Pose2{p->pose.mean.x(), p->pose.mean.y(), p->pose.mean.yaw()};
@@ -231,12 +246,12 @@ void encodeScan(CObservation2DRangeScan& s, const ScannerSpec& model, const Scan
 
 }  // namespace
 
-bool ObservationCodec::encode(CObservation& obs, const SensorFrame& ideal, const SensorFrame& d) const {
-  const std::string cls = shortClassName(obs.GetRuntimeClass()->className);
+bool ObservationCodec::encode(CObservation& obs, const SensorFrame& ideal, const SensorFrame& d) {
   bool any_bound = false, any_delivered = false;
   std::vector<std::size_t> drop_measurements;
-  for (const Binding& b : labels_.bindings) {
-    if (b.ground_truth || !matches(b, cls, obs.sensorLabel)) continue;
+  for (std::size_t i : route(obs).bindings) {
+    const Binding& b = labels_.bindings[i];
+    if (b.ground_truth) continue;
     const auto k = static_cast<std::size_t>(b.id.index);
     switch (b.id.kind) {
       case SensorKind::Scanner:

@@ -3,6 +3,7 @@
 #include <mrpt/obs/CActionRobotMovement2D.h>
 #include <mrpt/obs/CObservation.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,9 +21,22 @@ std::size_t payloadSize(const mrpt::obs::CObservation& o);
 /// Unix time of an MRPT time stamp; nullopt for INVALID_TIMESTAMP.
 std::optional<double> unixTime(const mrpt::Clock::time_point& t);
 
+/// What the label map does with one (class, label) pair, worked out once per pair.
+struct Route {
+  const void* class_id{nullptr};
+  std::string label, class_name;  ///< class without namespace
+  std::string key;                ///< "class 'label'"
+  std::vector<std::size_t> bindings;  ///< into LabelMap::bindings
+  bool used_class{false};         ///< some binding takes this class
+  long seen{0}, skipped{0}, unmatched{0};  ///< counters kept by the caller
+};
+
 class ObservationCodec {
  public:
   ObservationCodec(const SensorSuiteSpec& sensors, const LabelMap& labels);
+  /// The route of an observation (cached: a log has few distinct class/label pairs).
+  Route& route(const mrpt::obs::CObservation& obs);
+  [[nodiscard]] const std::vector<std::unique_ptr<Route>>& routes() const { return routes_; }
 
   /// Whether any binding takes observations of this class.
   [[nodiscard]] bool usesClass(const std::string& class_name) const;
@@ -33,7 +47,7 @@ class ObservationCodec {
   int decodeAction(const mrpt::obs::CActionRobotMovement2D& action, double t_s, std::vector<Update>& out);
   /// Writes the delivered readings of the sensors bound to `obs` into it (rawlog inject).
   /// Returns false when every bound sensor withheld its sample (the observation is dropped).
-  bool encode(mrpt::obs::CObservation& obs, const SensorFrame& ideal, const SensorFrame& delivered) const;
+  bool encode(mrpt::obs::CObservation& obs, const SensorFrame& ideal, const SensorFrame& delivered);
   /// Model beams covered by the last decoded scan.
   [[nodiscard]] int lastScanCovered() const { return last_scan_covered_; }
   [[nodiscard]] int lastScanBeams() const { return last_scan_beams_; }
@@ -41,6 +55,7 @@ class ObservationCodec {
 
  private:
   bool matches(const Binding& b, const std::string& class_name, const std::string& label) const;
+  std::vector<std::unique_ptr<Route>> routes_;
   bool decodeOne(const Binding& b, const mrpt::obs::CObservation& obs, double t_s, std::vector<Update>& out);
   OdometryReading odometryFrom(const Pose2& X_OB, double t_s, std::optional<std::pair<double, double>> v_omega);
 

@@ -9,6 +9,8 @@
 #include <array>
 #include <cctype>
 #include <cstdio>
+#include <cstring>
+#include <vector>
 #include <limits>
 #include <stdexcept>
 
@@ -33,12 +35,18 @@ class ZlibInputStream final : public mrpt::io::CStream {
 
   [[nodiscard]] bool isOpen() const { return f_ != nullptr; }
   size_t Read(void* buffer, size_t count) override {
-    if (f_ == nullptr || failed_ || count == 0) return 0;
-    const int got = gzread(f_, buffer, static_cast<unsigned>(count));
-    if (got < 0 || static_cast<size_t>(got) < count) checkError();
-    if (got <= 0) return 0;
-    pos_ += static_cast<std::uint64_t>(got);
-    return static_cast<size_t>(got);
+    // MRPT reads field by field: serve them from a block of inflated data (one gzread per block).
+    auto* out = static_cast<unsigned char*>(buffer);
+    size_t done = 0;
+    while (done < count) {
+      if (head_ == buf_.size() && !refill()) break;
+      const size_t n = std::min(count - done, buf_.size() - head_);
+      std::memcpy(out + done, buf_.data() + head_, n);
+      head_ += n;
+      done += n;
+    }
+    pos_ += done;
+    return done;
   }
   size_t Write(const void*, size_t) override { return 0; }
   uint64_t Seek(int64_t, mrpt::io::CStream::TSeekOrigin) override {
@@ -49,10 +57,19 @@ class ZlibInputStream final : public mrpt::io::CStream {
   [[nodiscard]] bool failed() const { return failed_; }
   [[nodiscard]] bool truncatedGzip() const { return truncated_gzip_; }
   [[nodiscard]] const std::string& error() const { return error_; }
-  [[nodiscard]] bool atEnd() const { return f_ == nullptr || gzeof(f_) != 0; }
+  [[nodiscard]] bool atEnd() const { return head_ == buf_.size() && (f_ == nullptr || gzeof(f_) != 0); }
   [[nodiscard]] bool isGzip() const { return f_ != nullptr && gzdirect(f_) == 0; }
 
  private:
+  bool refill() {
+    if (f_ == nullptr || failed_) return false;
+    buf_.resize(kBlock);
+    const int got = gzread(f_, buf_.data(), static_cast<unsigned>(kBlock));
+    if (got < static_cast<int>(kBlock)) checkError();
+    buf_.resize(got > 0 ? static_cast<size_t>(got) : 0);
+    head_ = 0;
+    return got > 0;
+  }
   void checkError() {
     int errnum = Z_OK;
     const char* msg = gzerror(f_, &errnum);
@@ -62,7 +79,10 @@ class ZlibInputStream final : public mrpt::io::CStream {
     error_ = msg != nullptr ? msg : "zlib error";
   }
 
+  static constexpr size_t kBlock = 1u << 16;
   gzFile f_;
+  std::vector<unsigned char> buf_;
+  size_t head_{0};
   std::uint64_t pos_{0};
   bool failed_{false}, truncated_gzip_{false};
   std::string error_;

@@ -136,16 +136,16 @@ void Builder::closeStep() {
 }
 
 void Builder::observation(const CObservation& o, std::size_t entry) {
-  const std::string cls = shortClassName(o.GetRuntimeClass()->className);
+  Route& route = codec_.route(o);
   if (o.sensorLabel == kStepRecordLabel) {
     if (const auto* rec = dynamic_cast<const CObservationRawDAQ*>(&o)) return stepRecord(*rec);
   }
-  ++log_.found[cls + " '" + o.sensorLabel + "'"];
+  ++route.seen;
   const double t = relativeTime(o.timestamp, entry);
   for (auto& [a, e] : deferred_actions_) action(*a, t);
   deferred_actions_.clear();
-  if (!codec_.usesClass(cls)) {
-    ++log_.skipped[cls];
+  if (!route.used_class) {
+    ++route.skipped;
     return;
   }
   if (!open_ || (!seen_record_ && std::abs(t - open_->t_s) > kSameTime_s)) {
@@ -159,7 +159,7 @@ void Builder::observation(const CObservation& o, std::size_t entry) {
   last_t_s_ = std::max(last_t_s_, t);
   const std::size_t from = open_->updates.size();
   const int taken = codec_.decode(o, t, open_->updates, open_->truth);
-  if (taken == 0) ++log_.unmatched[cls + " '" + o.sensorLabel + "'"];
+  if (taken == 0) ++route.unmatched;
   if (dynamic_cast<const CObservationRobotPose*>(&o) != nullptr && taken > 0) ++log_.truth_matched;
   if (dynamic_cast<const CObservation2DRangeScan*>(&o) != nullptr && from < open_->updates.size()) {
     scan_coverage_sum_ += static_cast<double>(codec_.lastScanCovered()) / sensors_.scanner.beams;
@@ -264,6 +264,11 @@ void Builder::retime() {
 }
 
 void Builder::finish() {
+  for (const auto& r : codec_.routes()) {
+    if (r->seen > 0) log_.found[r->key] += r->seen;
+    if (r->skipped > 0) log_.skipped[r->class_name] += r->skipped;
+    if (r->unmatched > 0) log_.unmatched[r->key] += r->unmatched;
+  }
   for (auto& [a, e] : deferred_actions_) action(*a, std::nullopt);
   deferred_actions_.clear();
   if (seen_record_ && open_ && !open_->updates.empty()) log_.steps.push_back(std::move(*open_));  // a cut-off last step

@@ -26,31 +26,28 @@ double firstGpsOnset(const std::vector<faults::FaultSpec>& faults) {
 Json passJson(const ReplayPass& p) {
   const experiment::RunResult& r = p.result;
   const auto& d = r.detection;
-  Json j;
-  j["controller"] = p.controller ? "ibis" : "none (GPS-only log: localisation and GPS integrity only)";
-  j["control_steps"] = r.control_steps;
-  j["goal_reached_s"] = p.goal_reached_s >= 0.0 ? Json(p.goal_reached_s) : Json(nullptr);
-  j["handovers"] = r.handovers;
-  j["handover_t_s"] = finiteOrNull(r.handover_t_s);
-  j["handover_reason"] = r.handover_reason;
-  j["behaviour_switches"] = r.behaviour_switches;
-  j["behaviour_time_s"] = r.behaviour_time_s;
-  j["mode_time_s"] = r.mode_time_s;
-  j["emergency_stop"] = r.emergency_stop;
-  j["loc_rmse_m"] = finiteOrNull(r.loc_rmse_m);
-  j["loc_max_error_m"] = finiteOrNull(r.loc_max_error_m);
-  j["faults_injected"] = d.faults_injected;
-  Json det;
-  det["detectable"] = d.detectable;
-  det["detected"] = d.detected;
-  det["missed_detections"] = d.missed;
-  det["false_alarms"] = d.false_alarms;
-  det["undetectable_by_design"] = d.undetectable_by_design;
-  det["undetectable_flagged"] = d.undetectable_flagged;
-  det["latency_mean_s"] = finiteOrNull(d.latency_mean_s);
-  det["latency_max_s"] = finiteOrNull(d.latency_max_s);
-  j["detection"] = det;
-  return j;
+  const Json detection = {{"detectable", d.detectable},
+                          {"detected", d.detected},
+                          {"missed_detections", d.missed},
+                          {"false_alarms", d.false_alarms},
+                          {"undetectable_by_design", d.undetectable_by_design},
+                          {"undetectable_flagged", d.undetectable_flagged},
+                          {"latency_mean_s", finiteOrNull(d.latency_mean_s)},
+                          {"latency_max_s", finiteOrNull(d.latency_max_s)}};
+  return Json{{"controller", p.controller ? "ibis" : "none (GPS-only log: localisation and GPS integrity only)"},
+              {"control_steps", r.control_steps},
+              {"goal_reached_s", p.goal_reached_s >= 0.0 ? Json(p.goal_reached_s) : Json(nullptr)},
+              {"handovers", r.handovers},
+              {"handover_t_s", finiteOrNull(r.handover_t_s)},
+              {"handover_reason", r.handover_reason},
+              {"behaviour_switches", r.behaviour_switches},
+              {"behaviour_time_s", r.behaviour_time_s},
+              {"mode_time_s", r.mode_time_s},
+              {"emergency_stop", r.emergency_stop},
+              {"loc_rmse_m", finiteOrNull(r.loc_rmse_m)},
+              {"loc_max_error_m", finiteOrNull(r.loc_max_error_m)},
+              {"faults_injected", d.faults_injected},
+              {"detection", detection}};
 }
 
 Json logJson(const RecordedLog& log, const SensorSuiteSpec& sensors) {
@@ -63,10 +60,15 @@ Json logJson(const RecordedLog& log, const SensorSuiteSpec& sensors) {
   j["exact_step_records"] = log.exact;
   j["synthetic_time"] = log.synthetic_time;
   j["labels"] = log.label_source;
-  Json cov = Json::object();
+  Json cov = Json::object(), rates = Json::object();
   const SensorRegistry reg(sensors);
-  for (const SensorInfo& s : reg.all()) cov[s.name] = matchedCount(log, sensors, s.id);
+  for (const SensorInfo& s : reg.all()) {
+    cov[s.name] = matchedCount(log, sensors, s.id);
+    if (log.duration_s > 0.0 && cov[s.name].get<long>() > 1)
+      rates[s.name] = static_cast<double>(cov[s.name].get<long>() - 1) / log.duration_s;
+  }
   cov[kGroundTruth] = log.truth_matched;
+  j["observed_rate_hz"] = rates;
   j["scan"] = {{"beams_recorded", log.scan_beams_recorded},
                {"beams_model", sensors.scanner.beams},
                {"model_beams_covered_fraction", log.scan_coverage}};
@@ -162,6 +164,21 @@ Divergence divergence(const std::vector<CommandSample>& a, const std::vector<Com
   d.rms_mps = std::sqrt(sum2 / static_cast<double>(n));
   d.behaviour_mismatch_fraction = static_cast<double>(mismatched) / static_cast<double>(n);
   return d;
+}
+
+std::vector<std::string> rateWarnings(const RecordedLog& log, const SensorSuiteSpec& sensors) {
+  std::vector<std::string> out;
+  if (log.duration_s <= 0.0) return out;
+  const SensorRegistry reg(sensors);
+  for (const SensorInfo& s : reg.all()) {
+    const long n = matchedCount(log, sensors, s.id);
+    if (!isEnvironmental(s.id.kind) || n < 2 || s.rate_hz <= 0.0) continue;
+    const double rate_hz = static_cast<double>(n - 1) / log.duration_s;
+    if (rate_hz < 0.5 * s.rate_hz)
+      out.push_back(s.name + " is logged at " + std::to_string(rate_hz) + " Hz, the robot file says " +
+                    std::to_string(s.rate_hz) + " Hz: failure detection will take its gaps for silence");
+  }
+  return out;
 }
 
 std::string replaySummaryJson(const RecordedLog& log, const ReplaySetup& setup, const ReplayPass& nominal,

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/obs/CObservation.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/obs/CRawlog.h>
 #include <mrpt/serialization/CArchive.h>
 
@@ -178,13 +180,21 @@ std::vector<faults::FaultSpec> faultsFrom(const std::string& yaml, const SensorS
   return loadFaultFile(dir + "/faults.yaml", s, log);
 }
 
+/// The recorded Simulation 1 set up for a replay with the faults of `yaml` to inject.
+struct Faulted {
+  Faulted(const std::string& log_path, const std::string& yaml, const std::string& dir)
+      : setup(setupFromExperiment(src("experiments/paper/sim1.yaml"))),
+        log(readRecordedLog(log_path, setup.spec.robot.sensors, defaultLabelMap(setup.spec.robot.sensors))) {
+    setup.injected = faultsFrom(yaml, setup.spec.robot.sensors, log, dir);
+  }
+  ReplaySetup setup;
+  RecordedLog log;
+};
+
 TEST_F(Sim1, ScannerFailureZeroesC3FromOnsetAndDiverges) {
-  ReplaySetup setup = setupFromExperiment(src("experiments/paper/sim1.yaml"));
-  const RecordedLog log = readRecordedLog(*log_path, setup.spec.robot.sensors, defaultLabelMap(setup.spec.robot.sensors));
-  setup.injected = faultsFrom("faults:\n  - {sensor: scanner, type: comm_error, onset_s: 5.0}\n",
-                              setup.spec.robot.sensors, log, *dir);
-  const ReplayPass nominal = runReplay(log, setup, false);
-  const ReplayPass faulted = runReplay(log, setup, true, *dir + "/ts.csv");
+  const Faulted f(*log_path, "faults:\n  - {sensor: scanner, type: comm_error, onset_s: 5.0}\n", *dir);
+  const ReplayPass nominal = runReplay(f.log, f.setup, false);
+  const ReplayPass faulted = runReplay(f.log, f.setup, true, *dir + "/ts.csv");
   const Divergence d = divergence(nominal.commands, faulted.commands);
   EXPECT_GT(d.rms_mps, 0.0);
   ASSERT_TRUE(d.first_s.has_value());
@@ -211,11 +221,8 @@ TEST_F(Sim1, ScannerFailureZeroesC3FromOnsetAndDiverges) {
 }
 
 TEST_F(Sim1, PlausibleBiasIsNotDetected) {
-  ReplaySetup setup = setupFromExperiment(src("experiments/paper/sim1.yaml"));
-  const RecordedLog log = readRecordedLog(*log_path, setup.spec.robot.sensors, defaultLabelMap(setup.spec.robot.sensors));
-  setup.injected = faultsFrom("faults:\n  - {sensor: scanner, type: bias, bias_m: 0.5, onset_s: 5.0}\n",
-                              setup.spec.robot.sensors, log, *dir);
-  const ReplayPass faulted = runReplay(log, setup, true);
+  const Faulted f(*log_path, "faults:\n  - {sensor: scanner, type: bias, bias_m: 0.5, onset_s: 5.0}\n", *dir);
+  const ReplayPass faulted = runReplay(f.log, f.setup, true);
   EXPECT_EQ(faulted.result.detection.faults_injected, 1);
   EXPECT_EQ(faulted.result.detection.undetectable_by_design, 1);
   EXPECT_EQ(faulted.result.detection.detected, 0);
@@ -244,7 +251,7 @@ TEST_F(Sim1, InjectedCopyReadsWithMrptAndChangesOnlyMatchedObservations) {
   const RecordedLog log = readRecordedLog(*log_path, s, labels);
   const auto faults = faultsFrom("faults:\n  - {sensor: FR, type: comm_error, onset_s: 3.0}\n", s, log, *dir);
   const std::string out = *dir + "/faulted.rawlog";
-  const InjectStats st = injectRawlog(*log_path, s, labels, faults, 1, out);
+  const InjectStats st = injectRawlog(*log_path, s, labels, faults, spec->world.origin, 1, out);
   EXPECT_GT(st.observations_changed, 0u);
   EXPECT_EQ(st.observations_withheld, 0u);
   mrpt::obs::CRawlog a, b;
@@ -302,6 +309,41 @@ TEST(StockDataset, LaserLogOfMrptCommonReplays) {
   const RecordedLog none = readRecordedLog(kStockLog, robot.sensors, defaultLabelMap(robot.sensors));
   EXPECT_EQ(matchedCount(none, robot.sensors, {SensorKind::Scanner, 0}), 0);
   EXPECT_EQ(none.unmatched.at("CObservation2DRangeScan ''"), 37);
+}
+
+TEST(StockDataset, InjectedScannerFailureInASensoryFrameLog) {
+  const sensors::RobotDescription robot = sensors::loadRobot(src("experiments/robots/ibis.yaml"));
+  const LabelMap labels = loadLabelMap(src("experiments/replay/mrpt_laser_labels.yaml"), robot.sensors);
+  const RecordedLog log = readRecordedLog(kStockLog, robot.sensors, labels);
+  const std::string d = tmpDir();
+  writeText(d + "/f.yaml", "faults:\n  - {sensor: scanner, type: comm_error, onset_s: 4.0}\n");
+  const auto faults = loadFaultFile(d + "/f.yaml", robot.sensors, log);
+  const InjectStats st = injectRawlog(kStockLog, robot.sensors, labels, faults, GeodeticOrigin{}, 1, d + "/out.rawlog");
+  mrpt::obs::CRawlog a, b;
+  ASSERT_TRUE(a.loadFromRawLogFile(kStockLog));
+  ASSERT_TRUE(b.loadFromRawLogFile(d + "/out.rawlog"));
+  ASSERT_EQ(a.size(), b.size());
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.getType(i), b.getType(i)) << i;
+    if (a.getType(i) != mrpt::obs::CRawlog::etSensoryFrame) {
+      EXPECT_EQ(bytesOf(*a.getAsAction(i)), bytesOf(*b.getAsAction(i))) << i;  // odometry untouched
+      continue;
+    }
+    const auto sa = a.getAsObservations(i), sb = b.getAsObservations(i);
+    ASSERT_EQ(sa->size(), sb->size()) << i;
+    if (bytesOf(*sa) == bytesOf(*sb)) continue;
+    ++changed;
+    const auto scan = sb->getObservationByClass<mrpt::obs::CObservation2DRangeScan>();
+    ASSERT_TRUE(scan);
+    // Every recorded beam inside the model's 100 degrees reads the sentinel; the others are kept.
+    const auto orig = sa->getObservationByClass<mrpt::obs::CObservation2DRangeScan>();
+    EXPECT_FLOAT_EQ(scan->getScanRange(180), 0.01f);
+    EXPECT_EQ(scan->getScanRange(0), orig->getScanRange(0));
+    EXPECT_GE(mrpt::Clock::toDouble(orig->timestamp) - log.t0_unix_s, 4.0 - 1e-6);
+  }
+  EXPECT_EQ(changed, st.observations_changed);
+  EXPECT_GT(changed, 10u);
 }
 
 TEST_F(Sim1, TruncatedAndCorruptLogs) {

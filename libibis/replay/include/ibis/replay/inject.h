@@ -6,12 +6,14 @@
 /// beams of a changed model beam take its delivered value). A sample the schedule withholds
 /// (off, intermittent, slow) is left out: from its sensory frame, or as an entry of an
 /// observations-only log. The step records of an ibis log are rewritten to match. The output
-/// keeps the input's compression and is written atomically.
+/// keeps the input's compression and is written atomically. GPS offsets are applied in ENU about
+/// `origin` (the log's first fix: logOrigin).
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "ibis/core/geodetic.h"
 #include "ibis/core/sensor_specs.h"
 #include "ibis/faults/fault_spec.h"
 #include "ibis/replay/label_map.h"
@@ -28,6 +30,9 @@ struct InjectStats {
 
 [[nodiscard]] InjectStats injectRawlog(const std::string& in_path, const SensorSuiteSpec& sensors,
                                        const LabelMap& labels, const std::vector<faults::FaultSpec>& faults,
-                                       std::uint64_t seed, const std::string& out_path);
+                                       const GeodeticOrigin& origin, std::uint64_t seed, const std::string& out_path);
+
+/// The geodetic origin GPS faults are applied about: the log's first fix (else the default).
+[[nodiscard]] GeodeticOrigin logOrigin(const struct RecordedLog& log);
 
 }  // namespace ibis::replay

@@ -73,6 +73,10 @@ inline constexpr double kDivergenceThreshold_mps = 0.05;
 /// Wheel-command divergence of `faulted` from `nominal`, step by step.
 [[nodiscard]] Divergence divergence(const std::vector<CommandSample>& nominal, const std::vector<CommandSample>& faulted);
 
+/// Environmental sensors logged at less than half the robot file's rate (the failure detection
+/// judges silence by that rate): one message each.
+[[nodiscard]] std::vector<std::string> rateWarnings(const RecordedLog& log, const SensorSuiteSpec& sensors);
+
 /// summary.json of a replay (nominal pass; the faulted pass and its divergence when given).
 [[nodiscard]] std::string replaySummaryJson(const RecordedLog& log, const ReplaySetup& setup, const ReplayPass& nominal,
                                             const ReplayPass* faulted, const Divergence* div);
