@@ -40,6 +40,7 @@ ibis_unit_tests(sim ibis_sim ibis_io)
 ibis_unit_tests(experiment ibis_experiment ibis_sweep ibis_io mrpt::nav)
 ibis_unit_tests(sweep ibis_sweep ibis_io)
 ibis_unit_tests(calibration ibis_calibration ibis_io)
+ibis_unit_tests(replay ibis_replay ibis_experiment ibis_io mrpt::obs mrpt::io mrpt::nav)
 
 # Module isolation: the controller's include path holds only core and io (and what they use), so
 # a controller source cannot include the world, the robot, the simulated sensors or the fault
@@ -72,7 +73,7 @@ if(benchmark_FOUND)
   foreach(b ${bench_srcs})
     get_filename_component(n ${b} NAME_WE)
     add_executable(${n} ${b})
-    target_link_libraries(${n} PRIVATE ibis_experiment ibis_planning ibis_io ibis_test_support benchmark::benchmark mrpt::nav
+    target_link_libraries(${n} PRIVATE ibis_experiment ibis_replay ibis_planning ibis_io ibis_test_support benchmark::benchmark mrpt::nav
                           mrpt::opengl ${BULLET_LIBRARIES})
     target_include_directories(${n} PRIVATE ${BULLET_INCLUDE_DIRS})
     target_compile_definitions(${n} PRIVATE IBIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
