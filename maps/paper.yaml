@@ -1,4 +1,4 @@
-# The study's test scenario (spec/paper.md §8; the paper only says "four obstacles (cuboids/cylinders)
+# The study's test scenario (spec/docs/choices.md#scenario; the paper only says "four obstacles (cuboids/cylinders)
 # between start and goal", so the layout below is derived, not published).
 # Start (0, 0) heading east, goal (25.5, 0): D = 25.5 m as inferred from the paper's E/T indices.
 # Four obstacles staggered about the straight line (two boxes ~1 x 1-2 m, two cylinders 0.7-0.9 m in

@@ -1,7 +1,7 @@
 # IBIS semiautonomy controller: the default gains (= the in-class defaults of
 # libibis/control/include/ibis/control/params.h; test_control checks that they agree).
-# The study (paper.md §3-4) fixes only the weights and alpha(n); everything else is a
-# reimplementation choice (paper.md §10), documented in the control headers.
+# The study (docs/study.md#3-the-semiautonomy-algorithm-as-published) fixes only the weights and alpha(n); everything else is a
+# reimplementation choice (docs/study.md#44-sub-behaviour-3-modified-vfh-on-the-101-beams), documented in the control headers.
 control_rate_hz: 20
 semiautonomy_speed_max_mps: 1.4     # the study's nominal run peaks at 1.34 m/s
 goal_reach_tolerance_m: 0.5         # paper: goal reached when e <= 0.5 m

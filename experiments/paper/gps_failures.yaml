@@ -1,4 +1,4 @@
-# GPS faults and the teleoperation handover (paper.md §3.5): each GPS fault type at several onsets.
+# GPS faults and the teleoperation handover (docs/study.md#48-failure-detection): each GPS fault type at several onsets.
 # The integrity monitor hands over when the fix is lost or the position / goal distance jumps by
 # more than 10 m between iterations; the operator then stops and waits (the default model), so the
 # run ends short of the goal: `handovers`, `handover_t_s`, `handover_latency_s` and

@@ -1,4 +1,4 @@
-# The study's three reported simulations on the paper scenario (paper.md §6-7):
+# The study's three reported simulations on the paper scenario (docs/indices.md):
 #   sim1: all sensors working (Table 1)
 #   sim2: the front-right rangefinder FR fails at t = 1 s (Table 2): c4 = 0.4 alpha(1)
 #   sim3: the laser scanner fails at t = 1 s (Table 3): c3 = 0

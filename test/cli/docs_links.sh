@@ -43,6 +43,32 @@ for page in pages:
             bad.append(f"{where}: {os.path.relpath(full, src)} does not exist")
         elif anchor and full.endswith(".md") and anchor not in anchors(full):
             bad.append(f"{where}: no heading or anchor '{anchor}' in {os.path.relpath(full, src)}")
+# The code and data files too: comments that point into docs/ name a page and anchor that exist,
+# and nothing refers to the team's material outside the repository.
+DOCREF = re.compile(r"docs/([\w\-]+\.md)(?:#([^\s)`'\",;]+))?")
+SKIP_DIRS = {".git", ".venv", "build", "node_modules", "__pycache__"}
+for root, dirs, files in os.walk(src):
+    dirs[:] = [d for d in dirs if d not in SKIP_DIRS and not d.startswith("build")]
+    for f in files:
+        path = os.path.join(root, f)
+        rel = os.path.relpath(path, src)
+        if rel.startswith("docs" + os.sep) or rel == "README.md" or rel == os.path.join("test", "cli", "docs_links.sh"):
+            continue
+        if not f.endswith((".h", ".cpp", ".py", ".sh", ".yaml", ".yml", ".txt", ".md", ".cmake", ".in", ".csv", ".ini")):
+            continue
+        try:
+            text = open(path, encoding="utf-8").read()
+        except (UnicodeDecodeError, OSError):
+            continue
+        for word in ("paper.md", "mrpt-notes", "design.md", "style.md", "shared/spec", "shared/seed"):
+            if word in text:
+                bad.append(f"{rel}: refers to '{word}', which is not in the repository")
+        for page, anchor in DOCREF.findall(text):
+            full = os.path.join(src, "docs", page)
+            if not os.path.exists(full):
+                bad.append(f"{rel}: refers to docs/{page}, which does not exist")
+            elif anchor and anchor.rstrip(".:") not in anchors(full):
+                bad.append(f"{rel}: no heading or anchor '{anchor}' in docs/{page}")
 for b in bad:
     print("FAIL:", b)
 sys.exit(1 if bad else 0)

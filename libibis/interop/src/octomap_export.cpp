@@ -14,7 +14,7 @@ namespace {
 
 // Voxel i spans [i*res, (i+1)*res) with centre (i+0.5)*res, as octomap's key grid
 // (key = floor(coord/res) + 2^15). Working with integer indices and keys avoids the
-// "x += res" drift that leaves one-voxel holes (mrpt-notes §7).
+// "x += res" drift that leaves one-voxel holes (docs/library-notes.md#octomap).
 class Voxeliser {
  public:
   Voxeliser(octomap::OcTree& tree, double res) : tree_(tree), res_(res) {}

@@ -129,7 +129,7 @@ void saveMrptScene(const world::World& w, const std::string& path) {
 }
 
 MrptSceneRayCaster::MrptSceneRayCaster(const world::World& w) : scene_(gl::COpenGLScene::Create()) {
-  // Only primitives whose traceRay is implemented (CBox::traceRay throws, mrpt-notes §2).
+  // Only primitives whose traceRay is implemented (CBox::traceRay throws, docs/library-notes.md#traceray).
   // world::RayCaster's ground is the infinite plane: extend ours far past any sensor range.
   scene_->insert(groundPlane(w, 1.0e4));
   for (const auto& box : w.boxes) {

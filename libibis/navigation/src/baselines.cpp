@@ -68,7 +68,7 @@ PathTrackerNavigator::PathTrackerNavigator(mrpt::nav::CRobot2NavInterface& robot
 }
 
 void PathTrackerNavigator::updateCurrentPoseAndSpeeds() {
-  m_last_curPoseVelUpdate_robot_time = -1e9;  // MRPT 2.5.8: refresh on every step (mrpt-notes §1.3)
+  m_last_curPoseVelUpdate_robot_time = -1e9;  // MRPT 2.5.8: refresh on every step (docs/library-notes.md#navigator)
   mrpt::nav::CAbstractNavigator::updateCurrentPoseAndSpeeds();
 }
 

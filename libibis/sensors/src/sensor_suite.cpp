@@ -23,7 +23,7 @@ topo::TGeodeticCoords toMrpt(const GeodeticOrigin& o) {
 }
 
 // The ENU frame of the origin expressed in ECEF (ellipsoid-normal "up", the exact inverse of
-// geodeticToENU_WGS84; ENUToGeocentric is not, see mrpt-notes.md §3).
+// geodeticToENU_WGS84; ENUToGeocentric is not, see docs/library-notes.md#geodetic).
 mrpt::poses::CPose3D enuFrameOf(const GeodeticOrigin& origin) {
   mrpt::math::TPose3D frame;
   topo::ENU_axes_from_WGS84(toMrpt(origin), frame);

@@ -38,7 +38,7 @@ inline SensorSuiteSpec ibisBuild() {
 
 enum RangefinderIndex { kFL = 0, kFC, kFR, kFU, kSL, kSR, kB };
 
-/// Flat-ground range of a unit at height h tilted delta down: h / sin(delta) (paper.md §2.3).
+/// Flat-ground range of a unit at height h tilted delta down: h / sin(delta) (docs/study.md#45-sub-behaviour-4-braitenberg-map-of-the-rangefinders).
 inline double groundRange(double h_m, double delta_deg) { return h_m / std::sin(deg2rad(delta_deg)); }
 
 }  // namespace ibis::test

@@ -303,7 +303,7 @@ TEST(IbisControllerTest, ClosedLoopAvoidsACylinderOnTheLine) {
   EXPECT_LT(r.t_s, 60.0);
 }
 
-// The paper's qualitative targets (paper.md §7-8) in a world like its scenario: four cylinders
+// The paper's qualitative targets (docs/study.md#5-the-studys-simulations-and-their-reproduction) in a world like its scenario: four cylinders
 // staggered about the 25.5 m start-goal line. Every run reaches the goal without contact; the
 // failure runs are slower (lower vmax, longer T).
 TEST(IbisControllerTest, ClosedLoopPaperLikeWorldUnderFailures) {

@@ -1,4 +1,4 @@
-// Failure detection (paper.md §3.5) on hand-made delivered frames, and the weight response through
+// Failure detection (docs/study.md#48-failure-detection) on hand-made delivered frames, and the weight response through
 // IbisController. Expected values by hand.
 #include <gtest/gtest.h>
 
@@ -236,7 +236,7 @@ TEST(FailureDetectionTest, ControllerWeightsFollowADetectedRangefinderCommError)
   fx.frame = cleanFrame(fx.build, 0.05);
   fx.frame.ranges[kFR].range_m = 0.01;
   out = fx.step(ctrl, 0.05);
-  // alpha(1) = 1 - 0.13^0.88 = 1 - exp(0.88 ln 0.13) = 0.834 (paper.md §4, form A)
+  // alpha(1) = 1 - 0.13^0.88 = 1 - exp(0.88 ln 0.13) = 0.834 (docs/study.md#46-weights-and-the-credibility-coefficient-αn, form A)
   EXPECT_NEAR(out.weights[3], 0.4 * 0.834, 2e-4);
   EXPECT_NEAR(out.weights[3], 0.4 * (1.0 - std::exp(0.88 * std::log(0.13))), 1e-12);
   EXPECT_DOUBLE_EQ(out.weights[2], 0.6);

@@ -25,7 +25,7 @@ VfhParams handParams() {
 
 
 /// Flat ground: beam at in-plane angle psi from a scanner at height h pitched p down meets the
-/// ground at h / (sin p cos psi) (paper.md §2.3 / §10.3).
+/// ground at h / (sin p cos psi) (docs/study.md#45-sub-behaviour-4-braitenberg-map-of-the-rangefinders / §10.3).
 ScanReading groundScan(const ScannerSpec& s) {
   ScanReading scan;
   for (int i = 0; i < s.beams; ++i) {

@@ -14,7 +14,7 @@ SensorHealth health(bool scanner_failed, std::initializer_list<int> failed_rf) {
 }
 }  // namespace
 
-// Values of paper.md §4.3, table row A: 1 - (0.13 n)^0.88.
+// Values of docs/study.md#46-weights-and-the-credibility-coefficient-αn, table row A: 1 - (0.13 n)^0.88.
 TEST(Credibility, PowerLawMatchesPaperTable) {
   AlphaLaw a;  // default: power
   EXPECT_DOUBLE_EQ(credibility(0, a), 1.0);
@@ -62,7 +62,7 @@ TEST(Weights, NominalScannerFailedAndFrFailed) {
 
   const auto wfr = weights(health(false, {2}), p);  // FR
   EXPECT_DOUBLE_EQ(wfr[2], 0.6);
-  EXPECT_NEAR(wfr[3], 0.4 * 0.834, 2e-4);  // paper.md §4.4: 0.334
+  EXPECT_NEAR(wfr[3], 0.4 * 0.834, 2e-4);  // docs/study.md#46-weights-and-the-credibility-coefficient-αn: 0.334
   EXPECT_LT(wfr[2] + wfr[3], 1.0);         // Eq. (3): not renormalised
 
   const auto w2 = weights(health(true, {0, 6}), p);

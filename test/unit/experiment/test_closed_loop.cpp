@@ -6,7 +6,7 @@
 //    comes closer than 0.2 m to an obstacle; the same seed gives the same summary, byte for byte;
 //  - U-trap: the goal lies behind the closed end of a pocket facing the start, so going to the
 //    goal alone stalls; the WaterTank has to switch to a follow-obstacle behaviour to get out;
-//  - Simulation 1 stays in the study's range (paper.md §7: T = 38.8 s, vmax = 1.34 m/s under the
+//  - Simulation 1 stays in the study's range (docs/study.md#5-the-studys-simulations-and-their-reproduction: T = 38.8 s, vmax = 1.34 m/s under the
 //    1.4 m/s semiautonomy cap) and slows near obstacles ("the closer the obstacles, the more it slows").
 #include <gtest/gtest.h>
 

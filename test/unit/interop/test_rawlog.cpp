@@ -247,7 +247,7 @@ TEST(Rawlog, StreamingReaderSeesCommentThenObservations) {
   while (::mrpt::obs::CRawlog::getActionObservationPairOrObservation(arch, acts, sf, obs, entry)) {
     ASSERT_TRUE(obs) << "observations-only log must not yield actions/sensory frames";
     if (first) {
-      // the streaming reader returns the leading comment as an observation (mrpt-notes §8.11)
+      // the streaming reader returns the leading comment as an observation (docs/library-notes.md#rawlog)
       const auto* c = dynamic_cast<const ::mrpt::obs::CObservationComment*>(obs.get());
       ASSERT_NE(c, nullptr);
       EXPECT_EQ(c->text, "streamed");

@@ -106,7 +106,7 @@ TEST(RaycastCrossCheck, RandomWorldsWithRotatedBoxesCylindersOverhangsAgree) {
 }
 
 // The ray-pose convention of the oracle itself, on a hand-computable case: a ray tilted down
-// by 20 deg from 0.3 m meets the ground at 0.3 / sin(20 deg) (mrpt-notes §2).
+// by 20 deg from 0.3 m meets the ground at 0.3 / sin(20 deg) (docs/library-notes.md#traceray).
 TEST(RaycastCrossCheck, OracleConventionOnKnownGroundHit) {
   world::World w;
   const MrptSceneRayCaster mrpt_rc(w);

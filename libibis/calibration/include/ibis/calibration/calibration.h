@@ -1,7 +1,7 @@
 #pragma once
 /// Calibration of the controller's free gains to one reported simulation (`ibis calibrate`).
 ///
-/// The study publishes only the weights c1..c4 and alpha(n) (paper.md §3-4); the sub-behaviour
+/// The study publishes only the weights c1..c4 and alpha(n) (docs/study.md#3-the-semiautonomy-algorithm-as-published); the sub-behaviour
 /// gains and the WaterTank law are reimplementation choices. This fits a few of them, within
 /// documented bounds, to the six indices of one run (the study's Simulation 1): nonlinear least
 /// squares (Ceres, Levenberg-Marquardt with bounds, single-threaded) on the relative errors

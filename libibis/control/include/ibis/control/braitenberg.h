@@ -1,5 +1,5 @@
 #pragma once
-/// Sub-behaviour 4: Braitenberg-style map from the rangefinders to the wheels (paper.md §2.3,
+/// Sub-behaviour 4: Braitenberg-style map from the rangefinders to the wheels (docs/study.md#45-sub-behaviour-4-braitenberg-map-of-the-rangefinders,
 /// §10.4), type 3b "explorer" (crossed inhibition). Each rangefinder reading is first read
 /// against the robot's build (RangefinderGeometry::classify): convex obstacle, hole, overhang or
 /// nothing. A hazard gets a proximity p in [0, 1]:

@@ -1,5 +1,5 @@
 #pragma once
-/// The IBIS semiautonomy controller (paper.md §3): four weighted sub-behaviours
+/// The IBIS semiautonomy controller (docs/study.md#3-the-semiautonomy-algorithm-as-published): four weighted sub-behaviours
 ///   u_i = sum_j c_j u_ij,  i in {L, R}
 /// (1 goal heading, 2 speed, 3 modified VFH on the 101 scanner beams, 4 Braitenberg map of the
 /// rangefinders), weights c1 = c2 = 1, c3 = 0.6 (0 when the scanner has failed),

@@ -1,5 +1,5 @@
 #pragma once
-/// Failure detection of the environment sensors (paper.md §3.5), from the delivered readings and
+/// Failure detection of the environment sensors (docs/study.md#48-failure-detection), from the delivered readings and
 /// the robot's build only (no ground truth, no knowledge of injected faults):
 ///  (a) type 1: a reading equal to the interface's sentinel (0.01 m) marks the sensor failed; the
 ///      scanner when at least scanner_sentinel_fraction of its beams read it (fewer sentinel beams

@@ -1,5 +1,5 @@
 #pragma once
-/// Sub-behaviour 1: turn toward the goal bearing (paper.md §3.2, §10.3). A differential wheel
+/// Sub-behaviour 1: turn toward the goal bearing (docs/study.md#4-the-reconstruction-in-ibis, §10.3). A differential wheel
 /// term only: omega = sat(K_psi wrap(bearing - yaw), omega_max), u_L1 = -omega B/2,
 /// u_R1 = +omega B/2 (B: effective track). The follow behaviours reuse it with their own
 /// direction in place of the goal bearing.

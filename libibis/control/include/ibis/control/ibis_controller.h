@@ -1,5 +1,5 @@
 #pragma once
-/// The IBIS semiautonomy controller (paper.md §3): combines the four sub-behaviours
+/// The IBIS semiautonomy controller (docs/study.md#3-the-semiautonomy-algorithm-as-published): combines the four sub-behaviours
 ///   u_i = sum_j c_j u_ij,  i in {L, R}
 /// with the weights of the active composite behaviour (weights.h), the WaterTank switching
 /// (water_tank.h, wall_follow.h) and the modes.

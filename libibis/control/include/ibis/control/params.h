@@ -1,7 +1,7 @@
 #pragma once
 /// Gains of the IBIS semiautonomy controller (experiments/controllers/*.yaml). The in-class
 /// defaults are the documented default choice (experiments/controllers/ibis_default.yaml holds
-/// the same values). The paper (paper.md §3) gives only the weights c_j and alpha(n); every other
+/// the same values). The paper (docs/study.md#3-the-semiautonomy-algorithm-as-published) gives only the weights c_j and alpha(n); every other
 /// gain is a reimplementation choice, grouped by the sub-behaviour that uses it.
 #include <array>
 #include <optional>
@@ -17,10 +17,10 @@ class Node;
 
 namespace ibis::control {
 
-/// Credibility coefficient alpha(n) of the rangefinders (paper.md §4), n = failed rangefinders.
+/// Credibility coefficient alpha(n) of the rangefinders (docs/study.md#46-weights-and-the-credibility-coefficient-αn), n = failed rangefinders.
 struct AlphaLaw {
   enum class Kind {
-    Power,   ///< "power": 1 - (0.13 n)^0.88 (paper.md §4.3 form A, the default)
+    Power,   ///< "power": 1 - (0.13 n)^0.88 (docs/study.md#46-weights-and-the-credibility-coefficient-αn form A, the default)
     Linear,  ///< "linear": 1 - 0.13 n / 0.88 (form C)
     PowerN,  ///< "power_n": 1 - 0.13 n^0.88 (form B)
     Table    ///< "table": explicit alpha(0..7); n > 7 gives 0
@@ -71,7 +71,7 @@ struct SpeedParams {
   double proximity_speed_min{0.3};
 };
 
-/// Sub-behaviour 3: modified VFH+ on the raw scanner beams (paper.md §10.2-10.3).
+/// Sub-behaviour 3: modified VFH+ on the raw scanner beams (docs/study.md#44-sub-behaviour-3-modified-vfh-on-the-101-beams).
 struct VfhParams {
   double sector_width_rad{deg2rad(5.0)};
   double span_rad{deg2rad(90.0)};      ///< histogram covers body directions [-span, +span]
@@ -134,7 +134,7 @@ struct BraitenbergParams {
   double memory_merge_m{0.25};  ///< a new hazard this close to a remembered one refreshes it
 };
 
-/// WaterTank behaviour switching (paper.md §3.6).
+/// WaterTank behaviour switching (docs/study.md#47-watertank-and-the-follow-behaviours).
 struct WaterTankParams {
   bool enabled{true};
   double capacity_m{3.0};                ///< overflow level (the tank holds metres of lost progress)
@@ -168,7 +168,7 @@ struct FollowParams {
   WeightSet weights{1.0, 0.7, 0.6, 0.4};
 };
 
-/// Failure detection of the environment sensors (paper.md §3.5; control/failure_detection.h).
+/// Failure detection of the environment sensors (docs/study.md#48-failure-detection; control/failure_detection.h).
 struct DetectionParams {
   bool enabled{true};                     ///< false: only externally forced health flags count
   double sentinel_m{0.01};                ///< the interface's failure flag in the data path (type 1)

@@ -1,5 +1,5 @@
 #pragma once
-/// What the controller knows of its sensors' geometry (the robot's build, paper.md §2.3, §3.5):
+/// What the controller knows of its sensors' geometry (the robot's build, docs/study.md#45-sub-behaviour-4-braitenberg-map-of-the-rangefinders, §3.5):
 /// where each scanner beam and rangefinder meets flat ground, so that ground returns are not
 /// mistaken for obstacles and missing ground is recognised as a hole. Computed once from the
 /// specs; the robot is assumed level (body z = 0 on the ground plane).
@@ -65,7 +65,7 @@ struct RangeClassifyParams {
   double overhang_clearance_height_m{1.05};
 };
 
-/// Geometry of one rangefinder and the rules of paper.md §2.3:
+/// Geometry of one rangefinder and the rules of docs/study.md#45-sub-behaviour-4-braitenberg-map-of-the-rangefinders:
 ///  - down-tilted (expected ground range d_g = h / sin(delta) within its range): reading < d_g - tol
 ///    -> convex obstacle; reading > d_g + tol or no echo -> concave (hole);
 ///  - up-tilted: an echo at height h + d sin(eps) below the clearance height -> overhang;

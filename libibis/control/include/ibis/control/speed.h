@@ -1,5 +1,5 @@
 #pragma once
-/// Sub-behaviour 2: the common speed (paper.md §3.2). The speed law
+/// Sub-behaviour 2: the common speed (docs/study.md#4-the-reconstruction-in-ibis). The speed law
 ///   V = V_cap * g(e) * h(d),  g = clip(e / goal_slowdown, 0, 1),
 ///   h = clip((d - stop) / (slowdown - stop), 0, 1)   (h = 1 when nothing is in range)
 /// gives the full cap far from the goal with no obstacle in sensor range, and ramps down near the

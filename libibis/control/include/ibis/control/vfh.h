@@ -1,5 +1,5 @@
 #pragma once
-/// Sub-behaviour 3: modified VFH+ on the raw scanner beams (paper.md §10.1-10.3), without a
+/// Sub-behaviour 3: modified VFH+ on the raw scanner beams (docs/study.md#44-sub-behaviour-3-modified-vfh-on-the-101-beams), without a
 /// certainty grid: each obstacle beam, as a body-frame point at distance d from the body origin
 /// (d < d_max), adds m = max(0, a - b d^2) to every sector whose centre lies within
 /// +-gamma = asin(min(1, r_rs / d)) of its direction (enlargement by robot radius + safety).

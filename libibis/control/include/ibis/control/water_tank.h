@@ -1,5 +1,5 @@
 #pragma once
-/// WaterTank behaviour switching (paper.md §3.6). Each step
+/// WaterTank behaviour switching (docs/study.md#47-watertank-and-the-follow-behaviours). Each step
 ///   progress = e_{k-1} - e_k,  expected = k_exp v_ref dt,
 ///   W = max(0, W + max(0, expected - progress) - leak dt)
 /// (v_ref: the speed the robot would drive with no obstacle, V_cap g(e)). While following an

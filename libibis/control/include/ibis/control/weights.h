@@ -1,5 +1,5 @@
 #pragma once
-/// Weights of the sub-behaviours and their failure handling (paper.md §3.4, Eq. 2-4):
+/// Weights of the sub-behaviours and their failure handling (docs/study.md#46-weights-and-the-credibility-coefficient-αn, Eq. 2-4):
 ///   c1 = c1*, c2 = c2*, c3 = 0 if the scanner has failed else c3*, c4 = alpha(n) c4*,
 /// n = number of failed rangefinders. Not renormalised: a failure lowers c3 + c4 below 1 and so
 /// the robot's speed (the study's design choice).

@@ -3,7 +3,7 @@
 /// Fed once per control step with the flags the controller used (ControllerOutput::health or
 /// IbisController::health()); the truth comes from the fault schedule itself.
 ///
-/// Only the environment sensors are monitored (scanner, rangefinders: paper.md §3.5). Each fault
+/// Only the environment sensors are monitored (scanner, rangefinders: docs/study.md#48-failure-detection). Each fault
 /// is classified up front:
 ///  - detectable: comm_error (a scanner comm_error only when it covers at least the sentinel
 ///    fraction of the beams), off / intermittent dropouts / slow gaps longer than the silence limit;

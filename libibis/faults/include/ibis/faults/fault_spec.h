@@ -1,5 +1,5 @@
 #pragma once
-/// The fault vocabulary (design.md "The fault vocabulary", paper.md §3.5): what can go wrong with
+/// The fault vocabulary (docs/faults.md, docs/study.md#48-failure-detection): what can go wrong with
 /// one sensor, from when to when, with which parameters. Parsed from an experiment's `faults:`
 /// list, e.g.
 ///   faults:
@@ -25,7 +25,7 @@ class Node;
 namespace ibis::faults {
 
 /// The value the IBIS sensor interface sends in place of a reading when a sensor cannot be
-/// contacted or reports an error (paper.md §3.5, type 1).
+/// contacted or reports an error (docs/study.md#48-failure-detection, type 1).
 constexpr double kCommErrorSentinelM = 0.01;
 
 enum class FaultType {

@@ -1,5 +1,5 @@
 #pragma once
-/// GPS/INS localisation of the position controller (paper.md §2.1: "Kalman filter of GPS position
+/// GPS/INS localisation of the position controller (docs/study.md#2-the-robot-and-its-sensors: "Kalman filter of GPS position
 /// and inertial navigation"). An EKF on mrpt::bayes::CKalmanFilterCapable (kept out of this header)
 /// with state x = [east_m, north_m, yaw_rad, gyro_bias_radps, odometry_scale, gyro_scale] in W (ENU of
 /// the world's geodetic origin; true travel = encoder travel * (1 + odometry_scale), true turn =

@@ -1,5 +1,5 @@
 #pragma once
-/// GPS integrity monitor (paper.md §3.5): each control iteration, semiautonomy hands over to
+/// GPS integrity monitor (docs/study.md#48-failure-detection): each control iteration, semiautonomy hands over to
 /// teleoperation when
 ///   - the fix is lost: the latest GGA has fix_quality 0, or no GGA newer than fix_timeout_s;
 ///   - the GPS-derived position jumps by more than jump_threshold_m between consecutive fixes;

@@ -1,5 +1,5 @@
 #pragma once
-/// The study's quality indices (paper.md §6, Eqs. 5-7), computed exactly as its reference:
+/// The study's quality indices (docs/indices.md, Eqs. 5-7), computed exactly as its reference:
 ///   n  = samples up to and including the first with e <= goal_tolerance (and t <= Tmax), or all
 ///        samples with t <= Tmax when the goal is not reached;
 ///   E  = sum_{i<=n} e_i^2 dt            [m^2 s]

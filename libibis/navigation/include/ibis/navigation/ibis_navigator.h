@@ -15,7 +15,7 @@
 ///   lin_vel = (u_R + u_L)/2,  ang_vel = (u_R - u_L)/track_m
 /// so an interface that inverts with the same track recovers them exactly.
 ///
-/// MRPT 2.5.8 workarounds (mrpt-notes.md §1.3): the emergency stop is latched after the base step
+/// MRPT 2.5.8 workarounds (docs/library-notes.md#navigator): the emergency stop is latched after the base step
 /// (the base restores NAVIGATING); the pose is refreshed on every step (the first step after
 /// navigate() would assert); callers run mrpt::Clock in Simulated mode (see SimulatedClock).
 /// This header includes MRPT navigation headers: include it only where needed.

@@ -2,7 +2,7 @@
 /// OMPL reference planners in R^2 for the disc clearance model (clearance.h). OMPL's headers stay
 /// in libibis/planning/src: this header only speaks ibis types.
 ///
-/// Setup (spec mrpt-notes §6): ob::RealVectorStateSpace(2) over the free bounds, state validity =
+/// Setup (spec docs/library-notes.md#ompl): ob::RealVectorStateSpace(2) over the free bounds, state validity =
 /// InflatedObstacles::pointFree, motions checked exactly against the inflated obstacles (a custom
 /// motion validator, so no segment can clip a corner between two sampled states), the validity
 /// resolution set to a fraction of the space extent (used by interpolation), a path-length
