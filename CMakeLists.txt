@@ -14,6 +14,7 @@ include(GNUInstallDirs)
 # --- third-party libraries (Debian 12 packages, installed by scripts/setup.sh)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(ZLIB REQUIRED)         # io: checks that a gzip output (rawlog, navlog, scene) is complete
 find_package(CLI11 QUIET)            # header-only; /usr/include/CLI
 find_package(Bullet REQUIRED)
 find_package(octomap REQUIRED)

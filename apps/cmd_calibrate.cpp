@@ -2,7 +2,6 @@
 //                [--params name,name,...] [--base CONTROLLER.yaml] [--diff-step H] [--out FILE]
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -10,6 +9,7 @@
 #include "ibis/core/error.h"
 #include "ibis/calibration/calibration.h"
 #include "ibis/experiment/experiment_spec.h"
+#include "ibis/io/files.h"
 
 namespace ibis::apps {
 
@@ -24,19 +24,19 @@ void addCalibrateCommand(CLI::App& app, Commands& commands) {
     bool list{false};
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("experiment", a->experiment, "Experiment file whose run carries the reference")->required()->check(CLI::ExistingFile);
+  cmd->add_option("experiment", a->experiment, "Experiment file whose run carries the reference")->required()->check(inputFile());
   cmd->add_option("--run", a->run, "Run to fit (default: the first run)");
   cmd->add_option("--seeds", a->seeds, "Seeds per evaluation (the run's seed and the next ones)")
-      ->check(CLI::Range(1, 100))->capture_default_str();
+      ->check(unsignedInteger())->check(CLI::Range(1, 100))->capture_default_str();
   cmd->add_option("--starts", a->starts, "Start points (0: the base controller, others random)")
-      ->check(CLI::Range(1, 100))->capture_default_str();
+      ->check(unsignedInteger())->check(CLI::Range(1, 100))->capture_default_str();
   cmd->add_option("--max-iterations", a->max_iterations, "Ceres iterations per start")
-      ->check(CLI::Range(0, 1000))->capture_default_str();
+      ->check(unsignedInteger())->check(CLI::Range(0, 1000))->capture_default_str();
   cmd->add_option("--diff-step", a->diff_step, "Central-difference step in normalised coordinates")
-      ->check(CLI::Range(1e-4, 0.5))->capture_default_str();
+      ->check(decimal())->check(CLI::Range(1e-4, 0.5))->capture_default_str();
   cmd->add_option("--params", a->params, "Free parameters (comma separated; default: the documented set)")->delimiter(',');
   cmd->add_option("--base", a->base, "Controller file with the fixed values and start 0 (default: the experiment's)")
-      ->check(CLI::ExistingFile);
+      ->check(inputFile());
   cmd->add_option("--out", a->out, "Calibrated controller file")->capture_default_str();
   cmd->add_flag("--list", a->list, "List the calibratable parameters and their bounds, then exit");
   cmd->callback([a, &commands] {
@@ -77,6 +77,8 @@ void addCalibrateCommand(CLI::App& app, Commands& commands) {
       if (!a->base.empty()) cmdline << " --base " << a->base;
       cmdline << " --out " << a->out;
 
+      const std::filesystem::path out_parent = std::filesystem::path(a->out).parent_path();
+      if (!out_parent.empty()) io::createDirectories(out_parent.string());
       const auto t0 = std::chrono::steady_clock::now();
       const calibration::CalibrationResult r = calibration::calibrate(spec, *run, o);
       const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -88,13 +90,7 @@ void addCalibrateCommand(CLI::App& app, Commands& commands) {
              << "base controller: " << spec.controller_file << "\n"
              << "The study publishes only c1..c4 and alpha(n); the gains below are fitted to this one run, the other\n"
              << "simulations are predictions. See libibis/calibration/include/ibis/calibration/calibration.h.";
-      const std::filesystem::path out(a->out);
-      if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-      std::ofstream f(out);
-      if (!f) throw ConfigError(Where{a->out, 0, "--out"}, "cannot write the controller file");
-      f << calibration::calibratedControllerYaml(r, header.str());
-      f.close();
-      if (!f) throw ConfigError(Where{a->out, 0, "--out"}, "writing the controller file failed");
+      io::writeFileAtomically(a->out, calibration::calibratedControllerYaml(r, header.str()));
 
       std::cout << "calibration of " << spec.name << "/" << run->name << " against " << r.reference.source << ": "
                 << r.starts.size() << " starts, best " << r.best_start << ", " << r.simulations << " closed-loop runs in "

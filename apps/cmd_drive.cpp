@@ -17,12 +17,13 @@ void addDriveCommand(CLI::App& app, Commands& commands) {
     std::uint64_t seed{1};
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("world", a->world, "World file (maps/*.yaml)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--robot", a->robot, "Robot file")->check(CLI::ExistingFile)->capture_default_str();
-  cmd->add_option("--teleop", a->teleop, "Operator command file: CSV t_s,left_mps,right_mps")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--duration", a->duration_s, "Seconds to drive (default: last command time + 1 s)");
-  cmd->add_option("--dt", a->dt_s, "Simulation step [s]")->check(CLI::Range(1e-4, 0.1))->capture_default_str();
-  cmd->add_option("--seed", a->seed, "Master seed")->capture_default_str();
+  cmd->add_option("world", a->world, "World file (maps/*.yaml)")->required()->check(inputFile());
+  cmd->add_option("--robot", a->robot, "Robot file")->check(inputFile())->capture_default_str();
+  cmd->add_option("--teleop", a->teleop, "Operator command file: CSV t_s,left_mps,right_mps")->required()->check(inputFile());
+  cmd->add_option("--duration", a->duration_s, "Seconds to drive (default: last command time + 1 s)")
+      ->check(decimal())->check(CLI::Range(1e-3, 1e5));
+  cmd->add_option("--dt", a->dt_s, "Simulation step [s]")->check(decimal())->check(CLI::Range(1e-4, 0.1))->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Master seed")->check(unsignedInteger())->capture_default_str();
   cmd->callback([a, &commands] {
     commands.selected = [a] {
       const world::World w = world::loadWorld(a->world);

@@ -24,22 +24,22 @@ void addPlanCommand(CLI::App& app, Commands& commands) {
     unsigned benchmark_runs{0};
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("world", a->world, "World file (maps/*.yaml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("world", a->world, "World file (maps/*.yaml)")->required()->check(inputFile());
   cmd->add_option("--planner", a->planners, "OMPL planners (default: all)")
       ->check(CLI::IsMember(planning::omplPlannerNames()));
   cmd->add_option("--time", a->time_s,
                   "Time budget of the whole command [s]: loading, the exact search, then the planners, which share what is left")
-      ->check(CLI::Range(0.001, 3600.0))->capture_default_str();
+      ->check(decimal())->check(CLI::Range(0.001, 3600.0))->capture_default_str();
   cmd->add_option("--iterations", a->iterations, "Stop each planner after N iterations instead of --time (reproducible with --seed; not PRM*)")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000000}));
+      ->check(unsignedInteger())->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1000000000}));
   cmd->add_option("--seed", a->seed, "OMPL seed (set once, before any planner exists)")
-      ->check(CLI::Range(std::uint32_t{1}, std::uint32_t{4294967295u}))->capture_default_str();
+      ->check(unsignedInteger())->check(CLI::Range(std::uint32_t{1}, std::uint32_t{4294967295u}))->capture_default_str();
   cmd->add_option("--out", a->out, "Output directory: optimum.csv, <planner>.csv, plan.json (and benchmark.log)");
   cmd->add_option("--benchmark", a->benchmark_runs, "Also run ompl::tools::Benchmark with RUNS runs per planner (needs --out)")
-      ->check(CLI::Range(1u, 100000u));
-  cmd->add_option("--robot", a->robot, "Robot file (footprint)")->check(CLI::ExistingFile)->capture_default_str();
+      ->check(unsignedInteger())->check(CLI::Range(1u, 100000u));
+  cmd->add_option("--robot", a->robot, "Robot file (footprint)")->check(inputFile())->capture_default_str();
   cmd->add_option("--margin", a->margin_m, "Extra clearance added to the footprint half-diagonal [m]")
-      ->check(CLI::Range(0.0, 5.0))->capture_default_str();
+      ->check(decimal())->check(CLI::Range(0.0, 5.0))->capture_default_str();
   cmd->callback([a, &commands] {
     commands.selected = [a] {
       const auto t0 = std::chrono::steady_clock::now();

@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "ibis/experiment/experiment_spec.h"
 #include "ibis/experiment/runner.h"
+#include "ibis/io/files.h"
 
 namespace ibis::apps {
 
@@ -24,9 +25,9 @@ void addRunCommand(CLI::App& app, Commands& commands) {
     bool require_goal{false};
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("experiment", a->experiment, "Experiment file (experiments/**/*.yaml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("experiment", a->experiment, "Experiment file (experiments/**/*.yaml)")->required()->check(inputFile());
   cmd->add_option("--out", a->out, "Output directory (default runs/<experiment name>); one sub-directory per run");
-  cmd->add_option("--seed", a->seed, "Override the seed of every run");
+  cmd->add_option("--seed", a->seed, "Override the seed of every run")->check(unsignedInteger());
   cmd->add_option("--rawlog", a->rawlog, "Write an MRPT rawlog (observations only) of the run(s)");
   cmd->add_option("--navlog", a->navlog, "Write an MRPT navlog (CLogFileRecord per control step) of the run(s)");
   cmd->add_flag("--require-goal", a->require_goal, "Exit with 1 unless every run reaches the goal without collision");
@@ -37,6 +38,7 @@ void addRunCommand(CLI::App& app, Commands& commands) {
         for (auto& r : spec.runs) r.seed = *a->seed;
       const std::string out = a->out.empty() ? "runs/" + spec.name : a->out;
       const bool several = spec.runs.size() > 1;
+      for (const auto& run : spec.runs) io::createDirectories(out + "/" + run.name);  // fail before any run
       std::vector<experiment::RunResult> results;
       bool all_ok = true;
       for (const auto& run : spec.runs) {

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "ibis/io/files.h"
 #include "ibis/sweep/run.h"
 
 namespace ibis::apps {
@@ -16,9 +17,9 @@ void addSweepCommand(CLI::App& app, Commands& commands) {
     bool resume{false}, no_progress{false};
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("sweep", a->sweep, "Sweep file (experiments/**/*.yaml with a `factors:` section)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("sweep", a->sweep, "Sweep file (experiments/**/*.yaml with a `factors:` section)")->required()->check(inputFile());
   cmd->add_option("--out", a->out, "Output directory (default results/<sweep name>)");
-  cmd->add_option("--jobs,-j", a->jobs, "Worker processes (default: all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--jobs,-j", a->jobs, "Worker processes (default: all cores)")->check(unsignedInteger())->check(CLI::Range(0, 1024));
   cmd->add_flag("--resume", a->resume, "Continue an interrupted sweep in --out: keep its complete rows, run the rest");
   cmd->add_flag("--no-progress", a->no_progress, "No progress bar");
   cmd->callback([a, &commands] {
@@ -29,6 +30,7 @@ void addSweepCommand(CLI::App& app, Commands& commands) {
       o.jobs = a->jobs > 0 ? a->jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
       o.resume = a->resume;
       o.progress = !a->no_progress;
+      io::createDirectories(o.out_dir);  // an unwritable --out fails here, before any episode
       const auto r = sweep::runSweep(spec, o);
       std::cout << "sweep '" << spec.name << "': " << r.episodes_total << " episodes (" << r.episodes_run << " run now, "
                 << r.episodes_skipped << " resumed) on " << o.jobs << " worker(s) in " << r.wall_s << " s; results in "

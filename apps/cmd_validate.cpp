@@ -10,7 +10,7 @@ namespace ibis::apps {
 void addValidateCommand(CLI::App& app, Commands& commands) {
   auto* cmd = app.add_subcommand("validate", "Check input files (world, robot, experiment, controller, teleop CSV); exit 0 if all are valid, 2 otherwise");
   auto files = std::make_shared<std::vector<std::string>>();
-  cmd->add_option("files", *files, "Files to check")->required()->check(CLI::ExistingFile);
+  cmd->add_option("files", *files, "Files to check (each checked in turn; a bad one does not stop the others)")->required();
   cmd->callback([files, &commands] {
     commands.selected = [files] {
       int rc = 0;

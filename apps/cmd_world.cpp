@@ -1,9 +1,11 @@
 // ibis world export WORLD --octomap FILE.bt [--scene FILE.3Dscene]
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
 #include "ibis/interop/octomap_export.h"
 #include "ibis/interop/scene.h"
+#include "ibis/io/files.h"
 #include "ibis/world/world.h"
 
 namespace ibis::apps {
@@ -18,10 +20,10 @@ void addWorldCommand(CLI::App& app, Commands& commands) {
     bool ground{false};
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("world", a->world, "World file (maps/*.yaml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("world", a->world, "World file (maps/*.yaml)")->required()->check(inputFile());
   cmd->add_option("--octomap", a->octomap, "Output OctoMap binary tree (.bt)");
   cmd->add_option("--scene", a->scene, "Output MRPT scene (.3Dscene)");
-  cmd->add_option("--resolution", a->resolution_m, "OctoMap voxel size [m]")->check(CLI::Range(0.01, 2.0))->capture_default_str();
+  cmd->add_option("--resolution", a->resolution_m, "OctoMap voxel size [m]")->check(decimal())->check(CLI::Range(0.01, 2.0))->capture_default_str();
   cmd->add_flag("--ground", a->ground, "Also voxelise the ground layer (with holes cut out)");
   cmd->callback([a, &commands] {
     commands.selected = [a] {
@@ -30,6 +32,10 @@ void addWorldCommand(CLI::App& app, Commands& commands) {
         return 2;
       }
       const world::World w = world::loadWorld(a->world);
+      for (const std::string& f : {a->octomap, a->scene}) {
+        const std::string dir = std::filesystem::path(f).parent_path().string();
+        if (!f.empty() && !dir.empty()) io::createDirectories(dir);
+      }
       if (!a->octomap.empty()) {
         (void)interop::exportOctomap(w, a->octomap, a->resolution_m, a->ground);
         std::cout << "wrote " << a->octomap << "\n";

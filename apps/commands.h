@@ -13,6 +13,15 @@ struct Commands {
 };
 
 const char* versionString();
+
+/// Validators for command-line values, with the rules of the files (README "Robustness"):
+///  - inputFile(): a regular, readable file (io::checkInputFile: a directory, FIFO, device, symlink
+///    loop or missing file is refused at once with its reason, never opened);
+///  - decimal(): a finite decimal number (no hexadecimal, nan, inf), checked before CLI11 converts it;
+///  - unsignedInteger(): decimal digits only, so "-1" is not read as 18446744073709551615.
+const CLI::Validator& inputFile();
+const CLI::Validator& decimal();
+const CLI::Validator& unsignedInteger();
 void registerCommands(CLI::App& app, Commands& commands);
 
 // One function per subcommand file (apps/cmd_*.cpp).

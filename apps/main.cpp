@@ -3,6 +3,7 @@
 //   0 success, 1 the job ran but failed (e.g. a run did not reach its goal when asked to), 2 bad input.
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
@@ -28,6 +29,14 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const ibis::io::OutputError& e) {
     std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const ibis::RunError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // What writes through std::filesystem without io::createDirectories (an unwritable or looping
+    // output path): a write failure, named, not an internal error.
+    std::cerr << "error: cannot write " << e.path1().string() << ": " << e.code().message() << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";

@@ -44,7 +44,7 @@ endfunction()
 
 ibis_module(core PUBLIC Eigen3::Eigen)
 target_compile_definitions(ibis_core PRIVATE IBIS_VERSION="${PROJECT_VERSION}" IBIS_GIT_REVISION="${IBIS_GIT_REVISION}")
-ibis_module(io PUBLIC ibis_core yaml-cpp)
+ibis_module(io PUBLIC ibis_core yaml-cpp PRIVATE ZLIB::ZLIB)
 ibis_module(world PUBLIC ibis_core PRIVATE ibis_io)
 ibis_module(robot PUBLIC ibis_world PRIVATE ibis_io)
 ibis_module(sensors PUBLIC ibis_world ibis_robot PRIVATE ibis_io mrpt::topography)
@@ -56,9 +56,9 @@ ibis_module(planning PUBLIC ibis_world PRIVATE ${OMPL_LIBRARIES} ibis_io)
 target_include_directories(ibis_planning PRIVATE ${OMPL_INCLUDE_DIRS})
 ibis_module(metrics PUBLIC ibis_core)
 ibis_module(navigation PUBLIC ibis_control ibis_robot mrpt::nav
-                       PRIVATE ibis_sensors mrpt::kinematics mrpt::maps)
+                       PRIVATE ibis_sensors ibis_io mrpt::kinematics mrpt::maps)
 ibis_module(interop PUBLIC ibis_sensors
-                    PRIVATE mrpt::obs mrpt::opengl mrpt::topography mrpt::io mrpt::maps ${OCTOMAP_LIBRARIES})
+                    PRIVATE ibis_io mrpt::obs mrpt::opengl mrpt::topography mrpt::io mrpt::maps ${OCTOMAP_LIBRARIES})
 target_include_directories(ibis_interop PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 ibis_module(sim PUBLIC ibis_world ibis_robot ibis_sensors)
 ibis_module(experiment PUBLIC ibis_sim ibis_control ibis_teleop ibis_metrics ibis_faults ibis_localisation

@@ -13,7 +13,8 @@ function(ibis_unit_tests module)
   target_link_libraries(test_${module} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_${module} PRIVATE IBIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              IBIS_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  target_include_directories(test_${module} PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS})
+  # test/ itself, for the shared test helpers: #include "support/temp_dir.h"
+  target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${OCTOMAP_INCLUDE_DIRS} ${BULLET_INCLUDE_DIRS})
   gtest_discover_tests(test_${module} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -41,6 +42,8 @@ ibis_unit_tests(experiment ibis_experiment ibis_sweep ibis_io mrpt::nav)
 ibis_unit_tests(sweep ibis_sweep ibis_io)
 ibis_unit_tests(calibration ibis_calibration ibis_io)
 ibis_unit_tests(replay ibis_replay ibis_experiment ibis_io mrpt::obs mrpt::io mrpt::nav)
+# Seeded mutation fuzzing of every loader through inputs::validateFile (IBIS_FUZZ_ITERATIONS).
+ibis_unit_tests(fuzz ibis_inputs ibis_io)
 
 # Module isolation: the controller's include path holds only core and io (and what they use), so
 # a controller source cannot include the world, the robot, the simulated sensors or the fault

@@ -178,8 +178,7 @@ void BM_MrptReactiveNav_Paper(benchmark::State& state) {
   const world::World world = world::loadWorld(kSrc + "/maps/paper.yaml");
   const sensors::RobotDescription robot = sensors::loadRobot(kSrc + "/experiments/robots/ibis.yaml");
   const world::ContactChecker contact(world);
-  const std::filesystem::path cache = std::filesystem::temp_directory_path() / "ibis_bench_ptg_cache";
-  std::filesystem::create_directories(cache);
+  const std::filesystem::path cache = navigation::defaultPtgCacheDir();
 
   const int previous_clock = static_cast<int>(mrpt::Clock::getActiveClock());
   mrpt::Clock::setActiveClock(mrpt::Clock::Simulated);

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "ibis/control/goal_heading.h"
+#include "ibis/core/error.h"
 #include "ibis/control/speed.h"
 #include "ibis/control/sub_behaviour.h"
 #include "ibis/control/weights.h"
@@ -171,6 +172,20 @@ void IbisController::rememberHazards(const Pose2& X_WB, double t_s, bool remembe
     if (braitenberg_.hazard(k).kind == HazardKind::Convex) points_.push_back(braitenberg_.hazard(k).point_B);
 }
 
+namespace {
+
+/// NaN guard: a non-finite estimate or command would be turned into wheel speeds. Stop the run.
+void requireFiniteInput(const ControllerInput& in) {
+  const double v[] = {in.t_s, in.X_WB_estimate.x_m, in.X_WB_estimate.y_m, in.X_WB_estimate.yaw_rad, in.speed_mps,
+                      in.goal_W.x(), in.goal_W.y(), in.operator_command.left_mps, in.operator_command.right_mps};
+  for (double x : v)
+    if (!std::isfinite(x))
+      throw RunError("controller: non-finite input at t = " + std::to_string(in.t_s) +
+                     " s (pose estimate, speed, goal or operator command); the run cannot go on");
+}
+
+}  // namespace
+
 const SensorFrame* IbisController::detectFailures(const ControllerInput& in) {
   // Failure detection (paper §3.5) on the delivered readings; the sub-behaviours then see the
   // filtered frame. Runs in every mode so the flags stay current.
@@ -276,6 +291,7 @@ WheelSpeeds IbisController::weightedSum(const ControllerOutput& out) const {
 }
 
 ControllerOutput IbisController::step(const ControllerInput& in) {
+  requireFiniteInput(in);
   ControllerOutput out;
   const double dt = has_last_t_ && in.t_s > last_t_s_ ? in.t_s - last_t_s_ : 1.0 / params_.control_rate_hz;
   has_last_t_ = true;

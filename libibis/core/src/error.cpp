@@ -1,5 +1,7 @@
 #include "ibis/core/error.h"
 
+#include "ibis/core/format.h"
+
 namespace ibis {
 
 std::string Where::str() const {
@@ -8,6 +10,9 @@ std::string Where::str() const {
   if (!key_path.empty()) s += ": " + key_path;
   return s;
 }
+
+ConfigError::ConfigError(const Where& where, const std::string& message)
+    : std::runtime_error(format::printable(where.str() + ": " + message)), where_(where), message_(message) {}
 
 void failCheck(const char* condition, const std::string& message, const char* file, int line) {
   throw std::logic_error(std::string(file) + ":" + std::to_string(line) + ": check failed: " + condition +

@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <set>
 
+#include "ibis/core/format.h"
 #include "ibis/experiment/controllers.h"
 #include "ibis/io/yaml.h"
 #include "ibis/planning/ompl_planner.h"
+#include "ibis/world/contact.h"
 
 namespace ibis::experiment {
 namespace {
@@ -22,12 +24,6 @@ std::string choiceOf(const io::Node& n, const std::string& key, const std::strin
   n.at(key).fail("unknown value '" + v + "'; expected one of: " + list);
 }
 
-std::string requireExistingFile(const io::Node& n) {
-  const std::string p = n.resolvePath(n.asString());
-  if (!std::filesystem::is_regular_file(p)) n.fail("file not found: " + p);
-  return p;
-}
-
 ReferenceIndices parseReference(const io::Node& ref) {
   static const std::vector<std::string> kKeys = {"E_m2s", "S_mps", "s_m", "T_s", "vmax_mps", "vmean_mps"};
   std::vector<std::string> allowed = kKeys;
@@ -40,7 +36,96 @@ ReferenceIndices parseReference(const io::Node& ref) {
   return r;
 }
 
+
+std::string obstacleName(const world::World& w, const world::Contact& c) {
+  if (c.kind == 1) return "box '" + w.boxes[static_cast<std::size_t>(c.index)].name + "'";
+  if (c.kind == 2) return "cylinder '" + w.cylinders[static_cast<std::size_t>(c.index)].name + "'";
+  return "hole '" + w.holes[static_cast<std::size_t>(c.index)].name + "'";
+}
+
+/// A name that becomes a folder (runs/<experiment>/<run>): not empty, no '/', not . or .., printable.
+void checkFolderName(const io::Node& n, const std::string& name) {
+  const bool printable = format::printable(name) == name;
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos || !printable)
+    n.fail("must be usable as a folder name (not empty, no '/', not '.' or '..', printable), got " +
+           format::quoted(name));
+}
+
+/// dt_s against the control period and every sensor period: a step longer than a period would
+/// silently run that loop slower than the file says.
+void checkRates(const io::Node& root, const ExperimentSpec& s) {
+  const io::Node at = root.has("dt_s") ? root.at("dt_s") : root;
+  const auto check = [&](const std::string& what, double rate_hz) {
+    if (1.0 / rate_hz + 1e-12 < s.dt_s)
+      at.fail("dt_s (" + format::general(s.dt_s) + " s) is longer than the period of " + what + " (" +
+              format::general(rate_hz) + " Hz = " + format::general(1.0 / rate_hz) + " s): lower dt_s or the rate");
+  };
+  check("the controller", s.controller.control_rate_hz);
+  const SensorSuiteSpec& r = s.robot.sensors;
+  check("the scanner", r.scanner.rate_hz);
+  for (const auto& x : r.rangefinders) check("rangefinder " + x.name, x.rate_hz);
+  for (const auto& x : r.radars) check("radar " + x.name, x.rate_hz);
+  check("the GPS", r.gps.rate_hz);
+  check("the compass", r.compass.rate_hz);
+  check("the inclinometer", r.inclinometer.rate_hz);
+  check("the IMU", r.imu.rate_hz);
+  check("the odometry", r.odometry.rate_hz);
+}
+
+/// Every fault of the list `faults` (the node `list`, whose entries are faults[first..]) starts before t_max_s.
+void checkOnsets(const io::Node& list, const std::vector<faults::FaultSpec>& faults, std::size_t first, double t_max_s) {
+  for (std::size_t j = first; j < faults.size(); ++j) {
+    if (faults[j].onset_s < t_max_s) continue;
+    const io::Node f = list.isSequence() && j - first < list.size() ? list[j - first] : list;
+    (f.has("onset_s") ? f.at("onset_s") : f)
+        .fail("the fault starts at " + format::general(faults[j].onset_s) + " s, not before t_max_s (" +
+              format::general(t_max_s) + " s): it would never happen");
+  }
+}
+
+/// The checks that need more than one key (see loadExperiment in the header).
+void checkScenario(const io::Node& root, const ExperimentSpec& s) {
+  checkFolderName(root.has("name") ? root.at("name") : root, s.name);
+  const double steps = s.t_max_s / s.dt_s;
+  if (steps > ExperimentLimits::kMaxSteps)
+    (root.has("t_max_s") ? root.at("t_max_s") : root)
+        .fail("t_max_s / dt_s = " + format::general(steps) + " steps; at most " +
+              format::general(ExperimentLimits::kMaxSteps) + ": lower t_max_s or raise dt_s");
+  checkRates(root, s);
+  if (root.has("faults")) checkOnsets(root.at("faults"), s.faults, 0, s.t_max_s);
+  const io::Node runs = root.at("runs");
+  for (std::size_t i = 0; i < s.runs.size(); ++i) {
+    if (runs[i].has("name")) checkFolderName(runs[i].at("name"), s.runs[i].name);
+    if (runs[i].has("faults")) checkOnsets(runs[i].at("faults"), s.runs[i].faults, s.faults.size(), s.t_max_s);
+  }
+  if (s.op.abort_t_s && !(*s.op.abort_t_s < s.t_max_s))
+    root.at("operator").at("abort_t_s").fail("the operator aborts at " + format::general(*s.op.abort_t_s) +
+                                             " s, not before t_max_s (" + format::general(s.t_max_s) + " s)");
+  const io::Node start = root.has("start") ? root.at("start") : root.at("world");
+  const std::string where = root.has("start") ? "" : " (the world's start)";
+  const double gap_m = (s.goal_m - s.start.position()).norm();
+  if (!(gap_m > s.controller.goal_reach_tolerance_m))
+    (root.has("goal") ? root.at("goal") : start)
+        .fail("the goal is " + format::general(gap_m) + " m from the start" + where +
+              ", within the goal tolerance (" + format::general(s.controller.goal_reach_tolerance_m) +
+              " m): the run would end before it starts");
+  const std::string problem = startFootprintProblem(s.world, s.robot, s.start);
+  if (!problem.empty()) start.fail(problem + where);
+}
+
 }  // namespace
+
+std::string startFootprintProblem(const world::World& w, const sensors::RobotDescription& robot, const Pose2& start) {
+  const Footprint fp = robot.platform.footprint();
+  const std::string size = format::general(fp.length_m) + " x " + format::general(fp.width_m) + " m";
+  for (const double sx : {-0.5, 0.5})
+    for (const double sy : {-0.5, 0.5})
+      if (!w.bounds.contains(start.transformPoint(Vec2(fp.x_offset_m + sx * fp.length_m, sy * fp.width_m))))
+        return "the robot's footprint (" + size + ") at the start reaches outside the world bounds";
+  const std::vector<world::Contact> hit = world::ContactChecker(w).contacts(start, fp);
+  if (!hit.empty()) return "the robot's footprint (" + size + ") at the start overlaps " + obstacleName(w, hit.front());
+  return "";
+}
 
 const char* toString(IndexSource s) { return s == IndexSource::Truth ? "truth" : "estimate"; }
 
@@ -52,14 +137,14 @@ ExperimentSpec loadExperiment(const std::string& path) {
   s.source_file = path;
   s.name = root.getString("name", std::filesystem::path(path).stem().string());
 
-  s.world_file = requireExistingFile(root.at("world"));
+  s.world_file = root.at("world").inputFile();
   s.world = world::loadWorld(s.world_file);
-  s.robot_file = requireExistingFile(root.at("robot"));
+  s.robot_file = root.at("robot").inputFile();
   s.robot = sensors::loadRobot(s.robot_file);
 
   if (const auto c = root.find("controller")) {
     if (c->isScalar()) {
-      s.controller_file = requireExistingFile(*c);
+      s.controller_file = c->inputFile();
       s.controller = control::parseControllerParams(io::Node::loadFile(s.controller_file));
     } else {
       s.controller = control::parseControllerParams(*c);
@@ -85,10 +170,6 @@ ExperimentSpec loadExperiment(const std::string& path) {
   s.dt_s = root.getDouble("dt_s", 0.01, 1e-4, 0.1);
   if (root.has("failure_t_s")) s.failure_t_s = root.getDouble("failure_t_s", 0.0, 0.0, s.t_max_s);
   if (const auto f = root.find("faults")) s.faults = faults::parseFaults(*f, s.robot.sensors);
-  const double control_period_s = 1.0 / s.controller.control_rate_hz;
-  if (control_period_s + 1e-12 < s.dt_s)
-    root.fail("dt_s (" + std::to_string(s.dt_s) + " s) is longer than the control period (" +
-              std::to_string(control_period_s) + " s): lower dt_s or the control rate");
 
   s.baseline.mrpt_config_file =
       (std::filesystem::path(s.robot_file).parent_path() / "../baselines/reactive2d-ibis.ini").lexically_normal().string();
@@ -100,7 +181,7 @@ ExperimentSpec loadExperiment(const std::string& path) {
     s.baseline.plan_time_s = b->getDouble("plan_time_s", 0.5, 0.001, 600.0);
     s.baseline.plan_iterations = static_cast<std::uint64_t>(b->getInt("iterations", 0, 0, 100000000));
     s.baseline.mrpt_yaw_rate_max_degps = b->getDouble("yaw_rate_max_degps", 60.0, 1.0, 720.0);
-    if (const auto c = b->find("config")) s.baseline.mrpt_config_file = requireExistingFile(*c);
+    if (const auto c = b->find("config")) s.baseline.mrpt_config_file = c->inputFile();
   }
   if (const auto loc = root.find("localisation")) s.localisation = localisation::parseLocalisationParams(*loc);
   if (const auto ix = root.find("indices")) {
@@ -139,6 +220,7 @@ ExperimentSpec loadExperiment(const std::string& path) {
     if (!names.insert(rs.name).second) r.at("name").fail("duplicate run name '" + rs.name + "'");
     s.runs.push_back(rs);
   }
+  checkScenario(root, s);
   return s;
 }
 

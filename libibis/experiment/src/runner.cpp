@@ -15,6 +15,7 @@
 #include "ibis/experiment/observers.h"
 #include "ibis/experiment/provenance.h"
 #include "ibis/io/files.h"
+#include "ibis/navigation/baselines.h"
 #include "ibis/sim/simulation.h"
 
 namespace ibis::experiment {
@@ -41,7 +42,7 @@ double firstGpsFault(const RunSpec& run) {
 }
 
 /// Where MRPT's reactive navigator caches its PTG collision grids (4 MB, reused across runs).
-std::string ptgCacheDir() { return (std::filesystem::temp_directory_path() / "ibis_ptg_cache").string(); }
+std::string ptgCacheDir() { return navigation::defaultPtgCacheDir(); }
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "ibis/io/files.h"
 #include "ibis/world/world.h"
 
 namespace ibis::interop {
@@ -121,7 +122,9 @@ OctomapExportStats exportOctomap(const world::World& w, const std::string& bt_pa
   tree.updateInnerOccupancy();
   OctomapExportStats stats;
   stats.occupied_voxels = vox.marked();
-  if (!tree.writeBinary(bt_path)) throw std::runtime_error("cannot write OctoMap file '" + bt_path + "'");
+  io::AtomicFile file(bt_path);
+  if (!tree.writeBinary(file.stream())) throw io::OutputError(bt_path, "OctoMap could not write the tree");
+  file.commit();
   stats.tree_nodes = tree.size();
   return stats;
 }

@@ -7,7 +7,11 @@
 #include <mrpt/obs/CObservationRawDAQ.h>
 #include <mrpt/serialization/CArchive.h>
 
+#include <exception>
+#include <iostream>
 #include <stdexcept>
+
+#include "ibis/io/files.h"
 
 namespace ibis::interop {
 
@@ -17,12 +21,16 @@ ObservationPtr makeRangeObservation(const std::vector<RangeReading>& r, const st
 }
 
 struct RawlogWriter::Impl {
+  explicit Impl(const std::string& path) : file(path) {}
+  io::AtomicPath file;  // written under a temporary name, renamed by close()
   ::mrpt::io::CFileGZOutputStream out;
   std::unique_ptr<::mrpt::serialization::CArchive> arch;
+  int exceptions_at_open{std::uncaught_exceptions()};
 };
 
-RawlogWriter::RawlogWriter(const std::string& path, const std::string& comment) : impl_(std::make_unique<Impl>()) {
-  if (!impl_->out.open(path)) throw std::runtime_error("cannot write rawlog '" + path + "'");
+RawlogWriter::RawlogWriter(const std::string& path, const std::string& comment)
+    : impl_(std::make_unique<Impl>(path)) {
+  if (!impl_->out.open(impl_->file.tmpPath())) throw io::OutputError(path, "cannot open a temporary file beside it");
   impl_->arch = ::mrpt::serialization::archiveUniquePtrFrom(impl_->out);
   ::mrpt::obs::CObservationComment c;
   c.text = comment;
@@ -30,18 +38,33 @@ RawlogWriter::RawlogWriter(const std::string& path, const std::string& comment) 
   *impl_->arch << c;
 }
 
-RawlogWriter::~RawlogWriter() { close(); }
+RawlogWriter::~RawlogWriter() {
+  // Unwinding from an error: the partial rawlog is dropped. Otherwise it is committed; a failure
+  // here can only be reported, so callers that care call close() themselves.
+  if (!impl_ || !impl_->arch || std::uncaught_exceptions() > impl_->exceptions_at_open) return;
+  try {
+    close();
+  } catch (const io::OutputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+  }
+}
 
 void RawlogWriter::close() {
   if (!impl_ || !impl_->arch) return;
   impl_->arch.reset();
   impl_->out.close();
+  io::checkGzipFile(impl_->file.tmpPath(), impl_->file.path());
+  impl_->file.commit();
 }
 
 void RawlogWriter::write(const ObservationPtr& obs) {
   if (!impl_->arch) throw std::logic_error("RawlogWriter::write after close()");
   if (!obs) throw std::invalid_argument("RawlogWriter::write: null observation");
-  *impl_->arch << *obs;
+  try {
+    *impl_->arch << *obs;
+  } catch (const std::exception& e) {  // MRPT throws a plain exception when the stream refuses bytes
+    throw io::OutputError(impl_->file.path(), std::string("write failed (disk full?): ") + e.what());
+  }
   ++count_;
 }
 

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ibis/io/files.h"
 #include "ibis/world/world.h"
 
 namespace ibis::interop {
@@ -122,10 +123,19 @@ std::shared_ptr<mrpt::opengl::COpenGLScene> buildMrptScene(const world::World& w
 
 void saveMrptScene(const world::World& w, const std::string& path) {
   const auto scene = buildMrptScene(w);
-  ::mrpt::io::CFileGZOutputStream out;
-  if (!out.open(path)) throw std::runtime_error("cannot write MRPT scene '" + path + "'");
-  auto arch = ::mrpt::serialization::archiveFrom(out);
-  arch << *scene;
+  io::AtomicPath file(path);
+  {
+    ::mrpt::io::CFileGZOutputStream out;
+    if (!out.open(file.tmpPath())) throw io::OutputError(path, "cannot open a temporary file beside it");
+    auto arch = ::mrpt::serialization::archiveFrom(out);
+    try {
+      arch << *scene;
+    } catch (const std::exception& e) {  // MRPT throws a plain exception when the stream refuses bytes
+      throw io::OutputError(path, std::string("write failed (disk full?): ") + e.what());
+    }
+  }
+  io::checkGzipFile(file.tmpPath(), path);
+  file.commit();
 }
 
 MrptSceneRayCaster::MrptSceneRayCaster(const world::World& w) : scene_(gl::COpenGLScene::Create()) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "ibis/core/error.h"
+#include "ibis/core/format.h"
 #include "ibis/io/yaml.h"
 #include "ibis/sensors/sensor_suite.h"
 
@@ -327,7 +328,7 @@ GpsInsLocaliser::GpsInsLocaliser(GpsInsLocaliser&&) noexcept = default;
 GpsInsLocaliser& GpsInsLocaliser::operator=(GpsInsLocaliser&&) noexcept = default;
 
 void GpsInsLocaliser::update(const SensorFrame& f, double t_s) {
-  (void)t_s;  // every reading carries its own sample time
+  // Every reading carries its own sample time; t_s only names the moment in messages.
   Impl& im = *impl_;
   // New = sampled after the last one used (by its time stamp, not the `fresh` flag, so a caller
   // that skips frames still gets a reading sampled in between; the same frame twice counts once).
@@ -385,6 +386,11 @@ void GpsInsLocaliser::update(const SensorFrame& f, double t_s) {
     im.ekf->updateCompass(f.compass.yaw_rad, im.compass_sigma_rad);
     ++im.counters.compass_updates;
   }
+  // A non-finite estimate would reach the wheel commands: stop the run instead.
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(im.ekf->x(i)))
+      throw RunError("localisation: the GPS/INS estimate became non-finite at t = " + format::general(t_s) +
+                     " s (state " + std::to_string(i) + "); check the world origin and the sensor noise settings");
 }
 
 void GpsInsLocaliser::updateIdeal(const robot::PlatformState& truth) {

@@ -1,5 +1,7 @@
 #include "ibis/navigation/ibis_navigator.h"
 
+#include "ibis/io/files.h"
+
 #include <mrpt/core/Clock.h>
 #include <mrpt/kinematics/CVehicleVelCmd_DiffDriven.h>
 #include <mrpt/maps/CSimplePointsMap.h>
@@ -7,6 +9,8 @@
 #include <mrpt/serialization/CArchive.h>
 
 #include <cmath>
+#include <exception>
+#include <iostream>
 
 namespace ibis::navigation {
 
@@ -57,8 +61,6 @@ IbisNavigator::IbisNavigator(mrpt::nav::CRobot2NavInterface& robot, IbisSensorSo
   fallback_frame_.radars.resize(build_.radars.size());
   fallback_frame_.bumpers.resize(build_.bumpers.size());
 }
-
-IbisNavigator::~IbisNavigator() = default;
 
 void IbisNavigator::initialize() { controller_->reset(); }
 
@@ -164,8 +166,32 @@ void IbisNavigator::performNavigationStep() {
   if (navlog_) writeNavlogRecord(in, cmd);
 }
 
-void IbisNavigator::enableNavlog(const std::string& path) {
-  navlog_ = std::make_unique<mrpt::io::CFileGZOutputStream>(path);
+struct IbisNavigator::Navlog {
+  explicit Navlog(const std::string& path) : file(path) {
+    if (!out.open(file.tmpPath())) throw io::OutputError(path, "cannot open a temporary file beside it");
+  }
+  io::AtomicPath file;
+  mrpt::io::CFileGZOutputStream out;
+  int exceptions_at_open{std::uncaught_exceptions()};
+};
+
+void IbisNavigator::enableNavlog(const std::string& path) { navlog_ = std::make_unique<Navlog>(path); }
+
+void IbisNavigator::closeNavlog() {
+  if (!navlog_) return;
+  const std::unique_ptr<Navlog> log = std::move(navlog_);
+  log->out.close();
+  io::checkGzipFile(log->file.tmpPath(), log->file.path());
+  log->file.commit();
+}
+
+IbisNavigator::~IbisNavigator() {
+  if (!navlog_ || std::uncaught_exceptions() > navlog_->exceptions_at_open) return;
+  try {
+    closeNavlog();
+  } catch (const io::OutputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+  }
 }
 
 void IbisNavigator::writeNavlogRecord(const control::ControllerInput& in, const mrpt::kinematics::CVehicleVelCmd& cmd) {
@@ -194,8 +220,12 @@ void IbisNavigator::writeNavlogRecord(const control::ControllerInput& in, const 
   rec.values["ibis.water_tank"] = o.water_tank_level;
   rec.additional_debug_msgs["ibis.behaviour"] = control::toString(o.behaviour);
   rec.additional_debug_msgs["ibis.mode"] = control::toString(o.mode);
-  auto arch = mrpt::serialization::archiveFrom(*navlog_);
-  arch << rec;
+  auto arch = mrpt::serialization::archiveFrom(navlog_->out);
+  try {
+    arch << rec;
+  } catch (const std::exception& e) {  // MRPT throws a plain exception when the stream refuses bytes
+    throw io::OutputError(navlog_->file.path(), std::string("write failed (disk full?): ") + e.what());
+  }
 }
 
 }  // namespace ibis::navigation

@@ -18,6 +18,7 @@
 #include <chrono>
 
 #include "ibis/core/error.h"
+#include "ibis/io/files.h"
 
 namespace ibis::planning {
 namespace {
@@ -208,7 +209,7 @@ PlanResult planOmpl(const InflatedObstacles& obs, const Vec2& start, const Vec2&
   return res;
 }
 
-bool runOmplBenchmark(const InflatedObstacles& obs, const Vec2& start, const Vec2& goal, const BenchmarkOptions& opt,
+void runOmplBenchmark(const InflatedObstacles& obs, const Vec2& start, const Vec2& goal, const BenchmarkOptions& opt,
                       const std::string& log_path) {
   auto ss = makeSetup(obs, start, goal, 0.002);
   ompl::tools::Benchmark bm(*ss, opt.experiment_name);
@@ -223,7 +224,9 @@ bool runOmplBenchmark(const InflatedObstacles& obs, const Vec2& start, const Vec
   req.saveConsoleOutput = false;
   req.simplify = true;
   bm.benchmark(req);
-  return bm.saveResultsToFile(log_path.c_str());
+  io::AtomicFile log(log_path);
+  if (!bm.saveResultsToStream(log.stream())) throw io::OutputError(log_path, "OMPL could not write the benchmark log");
+  log.commit();
 }
 
 }  // namespace ibis::planning

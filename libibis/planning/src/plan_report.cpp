@@ -4,13 +4,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <sstream>
 
 #include "ibis/core/error.h"
+#include "ibis/io/files.h"
 
 namespace ibis::planning {
 namespace {
@@ -20,18 +19,16 @@ using Json = nlohmann::ordered_json;
 Json finiteOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 void writeCsv(const std::string& path, const std::vector<Vec2>& pts) {
-  std::ofstream f(path);
-  if (!f) throw ConfigError(Where{path, 0, ""}, "cannot write file");
+  io::AtomicFile file(path);
+  std::ostream& f = file.stream();
   f << std::setprecision(10) << "x_m,y_m\n";
   for (const Vec2& p : pts) f << p.x() << ',' << p.y() << '\n';
+  file.commit();
 }
 
 void writeOutputs(PlanReport& rep) {
   const PlanRequest& rq = rep.request;
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(rq.out_dir, ec);
-  if (ec) throw ConfigError(Where{rq.out_dir, 0, ""}, "cannot create output directory: " + ec.message());
+  io::createDirectories(rq.out_dir);
   if (rep.optimum) writeCsv(rq.out_dir + "/optimum.csv", rep.optimum->polyline);
   for (const PlanResult& r : rep.results) writeCsv(rq.out_dir + "/" + r.planner + ".csv", r.path);
 
@@ -62,9 +59,7 @@ void writeOutputs(PlanReport& rep) {
   }
   j["planners"] = planners;
   j["benchmark_log"] = rep.benchmark_log.empty() ? Json(nullptr) : Json(rep.benchmark_log);
-  std::ofstream f(rq.out_dir + "/plan.json");
-  if (!f) throw ConfigError(Where{rq.out_dir + "/plan.json", 0, ""}, "cannot write file");
-  f << j.dump(2) << '\n';
+  io::writeFileAtomically(rq.out_dir + "/plan.json", j.dump(2) + "\n");
 }
 
 }  // namespace
@@ -109,8 +104,7 @@ PlanReport runPlanComparison(const world::World& world, const PlanRequest& reque
     rep.results.push_back(planOmpl(obs, request.start, request.goal, o));
   }
   if (request.benchmark_runs > 0 && !request.out_dir.empty() && !request.planners.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(request.out_dir, ec);
+    io::createDirectories(request.out_dir);
     BenchmarkOptions b;
     b.planners = request.planners;
     b.time_s = std::isfinite(request.time_budget_s) ? request.time_budget_s / static_cast<double>(request.planners.size())
@@ -119,8 +113,7 @@ PlanReport runPlanComparison(const world::World& world, const PlanRequest& reque
     b.experiment_name = world.name.empty() ? "ibis" : world.name;
     if (rep.optimum) b.parameters.emplace_back("optimum_length_m", rep.optimum->length_m);
     const std::string log = request.out_dir + "/benchmark.log";
-    if (!runOmplBenchmark(obs, request.start, request.goal, b, log))
-      throw ConfigError(Where{log, 0, ""}, "cannot write the benchmark log");
+    runOmplBenchmark(obs, request.start, request.goal, b, log);
     rep.benchmark_log = log;
   }
   if (!request.out_dir.empty()) writeOutputs(rep);

@@ -56,9 +56,7 @@ OperatorModelSpec parseOperatorModelSpec(const io::Node& n, const std::vector<st
   }
   n.allowKeys(allowed);
   if (s.kind == OperatorKind::Script) {
-    const io::Node tf = n.at("teleop_file");
-    s.teleop_file = n.resolvePath(tf.asString());
-    if (!std::filesystem::is_regular_file(s.teleop_file)) tf.fail("teleop file not found: " + s.teleop_file);
+    s.teleop_file = n.at("teleop_file").inputFile();
     (void)teleop::TeleopScript::loadFile(s.teleop_file);  // validate now (file:line errors), before any run
   }
   if (s.kind == OperatorKind::DriveOn) {

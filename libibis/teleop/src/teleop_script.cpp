@@ -1,6 +1,8 @@
 #include "ibis/teleop/teleop_script.h"
 
+#include "ibis/core/format.h"
 #include "ibis/io/files.h"
+#include "ibis/io/text.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -22,11 +24,9 @@ std::string trim(const std::string& s) {
 double parseNumber(const std::string& field, const Where& w) {
   const std::string f = trim(field);
   if (f.empty()) throw ConfigError(w, "expected a number, got an empty field");
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(f.c_str(), &end);
-  if (end != f.c_str() + f.size() || errno == ERANGE) throw ConfigError(w, "expected a number, got '" + f + "'");
-  if (!std::isfinite(v)) throw ConfigError(w, "must be a finite number, got '" + f + "'");
+  double v = 0.0;
+  const io::NumberParse r = io::parseDecimal(f, v);
+  if (r != io::NumberParse::ok) throw ConfigError(w, io::numberMessage(f, r, false));
   return v;
 }
 
@@ -36,6 +36,7 @@ TeleopScript TeleopScript::loadFile(const std::string& path) { return parseStrin
 
 TeleopScript TeleopScript::parseString(const std::string& text, const std::string& name) {
   static const char* kColumns[3] = {"t_s", "left_mps", "right_mps"};
+  io::checkText(text, name);
   TeleopScript s;
   s.source_ = name;
   std::istringstream in(text);
@@ -54,7 +55,7 @@ TeleopScript TeleopScript::parseString(const std::string& text, const std::strin
     if (!header) {
       if (fields.size() != 3 || trim(fields[0]) != "t_s" || trim(fields[1]) != "left_mps" ||
           trim(fields[2]) != "right_mps")
-        throw ConfigError(Where{name, line_no, ""}, "expected the header 't_s,left_mps,right_mps', got '" + t + "'");
+        throw ConfigError(Where{name, line_no, ""}, "expected the header 't_s,left_mps,right_mps', got " + format::quoted(t));
       header = true;
       continue;
     }

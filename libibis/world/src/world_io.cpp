@@ -28,6 +28,7 @@
 
 #include "geom2d.h"
 #include "ibis/io/yaml.h"
+#include "world_limits.h"
 #include "ibis/core/format.h"
 #include "ibis/world/world.h"
 
@@ -175,6 +176,7 @@ World loadWorld(const std::string& path) {
             " m of obstacle '" + *o + "'");
   if (const std::string* o = obstacleAt(w, w.goal_m, 0.0))
     gn.fail("goal (" + format::general(w.goal_m.x()) + ", " + format::general(w.goal_m.y()) + ") is inside obstacle '" + *o + "'");
+  detail::checkWorldLimits(root, w);
   return w;
 }
 

@@ -4,9 +4,11 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <new>
 
 #include "ibis/control/ibis_controller.h"
+#include "ibis/core/error.h"
 #include "robot_build.h"
 
 // Counts heap allocations while g_count_allocs is set (step() must not allocate).
@@ -129,6 +131,20 @@ LoopResult closedLoop(Fixture& fx, const std::vector<Cylinder>& cyl, const Vec2&
 }
 
 }  // namespace
+
+// NaN guard: a non-finite estimate is never turned into wheel speeds.
+TEST(IbisControllerTest, NonFiniteInputStopsTheRun) {
+  for (int k = 0; k < 3; ++k) {
+    Fixture fx;
+    IbisController ctrl(fx.params, fx.build);
+    sense(fx.build, Pose2{}, {}, fx.frame);
+    fx.in.goal_W = Vec2(20.0, 0.0);
+    if (k == 0) fx.in.X_WB_estimate.x_m = std::nan("");
+    if (k == 1) fx.in.X_WB_estimate.yaw_rad = std::numeric_limits<double>::infinity();
+    if (k == 2) fx.in.speed_mps = -std::nan("");
+    EXPECT_THROW((void)ctrl.step(fx.in), RunError) << k;
+  }
+}
 
 TEST(IbisControllerTest, OpenFieldGoalAheadDrivesAtTheSpeedCap) {
   Fixture fx;

@@ -10,6 +10,8 @@
 //    1.4 m/s semiautonomy cap) and slows near obstacles ("the closer the obstacles, the more it slows").
 #include <gtest/gtest.h>
 
+#include "support/temp_dir.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -106,9 +108,8 @@ TEST(ClosedLoop, UTrapEscapesThroughAFollowObstacleBehaviour) {
 
 TEST(ClosedLoop, Simulation1StaysInTheStudysRange) {
   const ExperimentSpec spec = loadExperiment(sourcePath("experiments/paper/sim1.yaml"));
-  const std::string dir = (std::filesystem::path(::testing::TempDir()) / "ibis_closed_loop_sim1").string();
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const test::TempDir tmp;
+  const std::string dir = tmp.str();
   const RunResult r = runFirst(spec, dir);
   ASSERT_TRUE(r.indices.reached);
   EXPECT_EQ(r.collisions, 0);

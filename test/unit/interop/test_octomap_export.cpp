@@ -1,6 +1,8 @@
 // OctoMap export: the .bt file reads back through octomap's own reader and octomap-tools, with
 // voxels occupied exactly where a primitive contains the voxel centre.
 #include <gtest/gtest.h>
+
+#include "support/temp_dir.h"
 #include <octomap/OcTree.h>
 
 #include <cmath>
@@ -42,7 +44,6 @@ world::World handWorld() {
   return w;
 }
 
-std::string tmpPath(const std::string& n) { return (std::filesystem::temp_directory_path() / n).string(); }
 
 // 1 = occupied, 0 = known free, -1 = unknown (no node)
 int state(octomap::OcTree& t, double x, double y, double z) {
@@ -52,7 +53,8 @@ int state(octomap::OcTree& t, double x, double y, double z) {
 }
 
 TEST(OctomapExport, ObstaclesOnlyReadsBack) {
-  const auto path = tmpPath("ibis_test_world.bt");
+  const test::TempDir tmp;
+  const auto path = tmp.file("ibis_test_world.bt");
   const auto stats = exportOctomap(handWorld(), path, 0.1, false);
   EXPECT_GT(stats.occupied_voxels, 0u);
   auto tree = std::make_unique<octomap::OcTree>(path);  // readBinary
@@ -88,7 +90,8 @@ TEST(OctomapExport, ObstaclesOnlyReadsBack) {
 }
 
 TEST(OctomapExport, GroundLayerHasTheHolesCutOut) {
-  const auto path = tmpPath("ibis_test_world_ground.bt");
+  const test::TempDir tmp;
+  const auto path = tmp.file("ibis_test_world_ground.bt");
   (void)exportOctomap(handWorld(), path, 0.1, true);
   octomap::OcTree tree(path);
   EXPECT_EQ(state(tree, 0.0, -3.0, -0.05), 1);   // ground voxel just below z = 0
@@ -102,9 +105,10 @@ TEST(OctomapExport, GroundLayerHasTheHolesCutOut) {
 }
 
 TEST(OctomapExport, OctomapToolsOpenTheFile) {
+  const test::TempDir tmp;
   const char* tool = "/usr/bin/convert_octree";
   if (!std::filesystem::exists(tool)) GTEST_SKIP() << "octomap-tools not installed";
-  const auto bt = tmpPath("ibis_test_tools.bt"), ot = tmpPath("ibis_test_tools.ot");
+  const auto bt = tmp.file("ibis_test_tools.bt"), ot = tmp.file("ibis_test_tools.ot");
   (void)exportOctomap(handWorld(), bt, 0.1, true);
   const std::string cmd = std::string(tool) + " " + bt + " " + ot + " > /dev/null 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
@@ -115,7 +119,8 @@ TEST(OctomapExport, OctomapToolsOpenTheFile) {
 }
 
 TEST(OctomapExport, BadResolutionAndPathThrow) {
-  EXPECT_THROW((void)exportOctomap(handWorld(), tmpPath("x.bt"), 0.0), std::invalid_argument);
+  const test::TempDir tmp;
+  EXPECT_THROW((void)exportOctomap(handWorld(), tmp.file("x.bt"), 0.0), std::invalid_argument);
   EXPECT_THROW((void)exportOctomap(handWorld(), "/nonexistent_dir_ibis/x.bt", 0.1), std::runtime_error);
 }
 

@@ -2,6 +2,8 @@
 // (CRawlog::loadFromRawLogFile and the streaming reader) with the classes, labels, poses and
 // values that were put in.
 #include <gtest/gtest.h>
+
+#include "support/temp_dir.h"
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
@@ -82,10 +84,6 @@ SensorFrame makeFrame(const SensorSuiteSpec& spec, double t) {
   f.odometry.v_mps = 0.8;
   f.odometry.omega_radps = -0.2;
   return f;
-}
-
-std::string tmpPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("ibis_test_mrpt_" + name)).string();
 }
 
 // Everything a written frame should contain, checked against the values makeFrame put in.
@@ -207,8 +205,9 @@ const std::vector<std::string> kFrameLabels = {"scanner", "rangefinders", "radar
 const std::vector<double> kTimes = {0.0, 0.05, 3725.25};
 
 TEST(Rawlog, WrittenFramesReadBackWithCRawlog) {
+  const test::TempDir tmp;
   const auto spec = makeSpec();
-  const std::string path = tmpPath("frames.rawlog");
+  const std::string path = tmp.file("frames.rawlog");
   {
     RawlogWriter w(path, "[ibis]\nseed=7\n");
     for (double t : kTimes) w.writeFrame(makeFrame(spec, t), spec, Pose2{5.0 + t, -1.0, 0.7}, t);
@@ -230,8 +229,9 @@ TEST(Rawlog, WrittenFramesReadBackWithCRawlog) {
 }
 
 TEST(Rawlog, StreamingReaderSeesCommentThenObservations) {
+  const test::TempDir tmp;
   const auto spec = makeSpec();
-  const std::string path = tmpPath("stream.rawlog");
+  const std::string path = tmp.file("stream.rawlog");
   {
     RawlogWriter w(path, "streamed");
     for (double t : kTimes) w.writeFrame(makeFrame(spec, t), spec, Pose2{5.0 + t, -1.0, 0.7}, t);
@@ -264,13 +264,14 @@ TEST(Rawlog, StreamingReaderSeesCommentThenObservations) {
 }
 
 TEST(Rawlog, OnlyFreshReadingsAreWritten) {
+  const test::TempDir tmp;
   const auto spec = makeSpec();
   auto f = makeFrame(spec, 1.0);
   f.scan.fresh = false;
   f.gps.fresh = false;
   f.radars[0].fresh = f.radars[1].fresh = false;
   for (std::size_t k = 0; k < f.ranges.size(); ++k) f.ranges[k].fresh = (k == 2 || k == 5);
-  const std::string path = tmpPath("fresh.rawlog");
+  const std::string path = tmp.file("fresh.rawlog");
   {
     RawlogWriter w(path, "");
     w.writeFrame(f, spec, Pose2{}, 1.0);

@@ -2,6 +2,8 @@
 // traceable scene's ray casts match hand-computed distances (this fixes the ray-pose convention
 // the cross-check relies on).
 #include <gtest/gtest.h>
+
+#include "support/temp_dir.h"
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/opengl/CCylinder.h>
 #include <mrpt/opengl/COpenGLScene.h>
@@ -81,7 +83,8 @@ TEST(MrptScene, TraceRayMatchesHandGeometry) {
 
 TEST(MrptScene, SavedSceneReadsBackWithAllPrimitives) {
   const auto w = handWorld();
-  const auto path = (std::filesystem::temp_directory_path() / "ibis_test_scene.3Dscene").string();
+  const test::TempDir tmp;
+  const auto path = tmp.file("scene.3Dscene");
   saveMrptScene(w, path);
   ASSERT_TRUE(std::filesystem::exists(path));
   ::mrpt::opengl::COpenGLScene scene;

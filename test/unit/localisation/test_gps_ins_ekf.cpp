@@ -251,6 +251,27 @@ TEST(GpsInsEkf, GpsSigmaDefaultsToTheRobotFile) {
   EXPECT_NEAR(posteriorVarianceAfterOneFix(p, spec), 4.0, 4.0 * 2e-3);
 }
 
+// NaN guard: an encoder pose that is not finite (what an absurd input makes of the simulation)
+// would turn the whole state into NaN and reach the wheel commands; the run stops instead.
+TEST(GpsInsEkf, ANonFiniteStateStopsTheRun) {
+  GpsInsLocaliser loc(LocalisationParams{}, SensorSuiteSpec{}, GeodeticOrigin{}, Pose2{});
+  SensorFrame f;
+  f.odometry.fresh = true;
+  f.odometry.t_s = 0.02;
+  f.odometry.X_OB = Pose2{0.01, 0.0, 0.0};
+  loc.update(f, 0.02);
+  f.odometry.t_s = 0.04;
+  f.odometry.X_OB = Pose2{std::nan(""), 0.0, 0.0};
+  try {
+    loc.update(f, 0.04);
+    FAIL() << "no error for a NaN state";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("localisation: the GPS/INS estimate became non-finite at t = 0.04 s"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(GpsInsEkf, IgnoresInvalidAndStaleReadingsAndGatesOutliers) {
   const GeodeticOrigin origin;
   LocalisationParams p;

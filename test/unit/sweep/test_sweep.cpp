@@ -2,6 +2,8 @@
 // resumption without losing or repeating an episode, aggregate tables, and bad input.
 #include <gtest/gtest.h>
 
+#include "support/temp_dir.h"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -23,7 +25,8 @@ std::string slurp(const std::string& f) {
 }
 
 std::string tempDir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("ibis_test_sweep_" + name);
+  static const test::TempDir dir("ibis_sweep");  // one per test process, removed at its exit
+  const auto d = dir.path() / name;
   std::filesystem::remove_all(d);
   return d.string();
 }

@@ -1,6 +1,8 @@
 // Operator models: commands by hand geometry, a closed loop with the platform model, YAML parsing.
 #include <gtest/gtest.h>
 
+#include "support/temp_dir.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -93,8 +95,7 @@ TEST(DriveOnOperator, DrivesThePlatformToTheGoal) {
 class OperatorParse : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::path(IBIS_BINARY_DIR) / "test_tmp" / "operator_model";
-    std::filesystem::create_directories(dir_);
+    dir_ = tmp_.path();
     std::ofstream(dir_ / "drive.csv") << "t_s,left_mps,right_mps\n0,0.4,0.4\n";
     std::ofstream(dir_ / "bad.csv") << "t_s,left_mps,right_mps\n0,9,0.4\n";
   }
@@ -103,6 +104,7 @@ class OperatorParse : public ::testing::Test {
     std::ofstream(f) << text;
     return io::Node::loadFile(f.string());
   }
+  test::TempDir tmp_;
   std::filesystem::path dir_;
 };
 

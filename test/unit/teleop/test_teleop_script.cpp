@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "support/temp_dir.h"
+
 #include <cstdio>
 #include <fstream>
 
@@ -39,7 +41,8 @@ TEST(TeleopScriptTest, PiecewiseConstantLookup) {
 }
 
 TEST(TeleopScriptTest, LoadsFromAFile) {
-  const std::string path = std::string(IBIS_BINARY_DIR) + "/test_teleop_script.csv";
+  const test::TempDir tmp;
+  const std::string path = tmp.file("script.csv");
   {
     std::ofstream f(path);
     f << "t_s,left_mps,right_mps\r\n0,0.4,0.4\r\n2.5,0.1,0.9\r\n";
@@ -66,4 +69,19 @@ TEST(TeleopScriptTest, BadFilesGiveTheLineNumber) {
   EXPECT_NE(errorOf("t_s,left_mps,right_mps\n-1,0,0\n").find("op.csv:2: t_s: must be >= 0"), std::string::npos);
   EXPECT_NE(errorOf("t_s,left_mps,right_mps\n").find("no command rows"), std::string::npos);
   EXPECT_NE(errorOf("").find("empty file"), std::string::npos);
+}
+
+// Decimal only, as in the YAML files; binary content refused at its line.
+TEST(TeleopScriptTest, NumbersAreDecimalAndTheFileIsText) {
+  EXPECT_NE(errorOf("t_s,left_mps,right_mps\n0x1p1,0,0\n").find("op.csv:2: t_s: must be a decimal number"),
+            std::string::npos);
+  EXPECT_NE(errorOf("t_s,left_mps,right_mps\n0,0,1e999\n").find("op.csv:2: right_mps: number out of range"),
+            std::string::npos);
+  EXPECT_NE(errorOf("t_s,left_mps,right_mps\n0,inf,0\n").find("left_mps: must be a finite number"), std::string::npos);
+  EXPECT_NE(errorOf(std::string("t_s,left_mps,right_mps\n0,0,0\n1,\0,0\n", 35)).find("op.csv:3: not a text file: NUL byte"),
+            std::string::npos);
+  EXPECT_NE(errorOf("t_s,left_mps,right_mps\n0,0,0\xff\n").find("op.csv:2: not a text file: invalid UTF-8"),
+            std::string::npos);
+  EXPECT_DOUBLE_EQ(TeleopScript::parseString("t_s,left_mps,right_mps\n0,+.5,-2.5e-1\n", "ok.csv").commandAt(0).right_mps,
+                   -0.25);
 }

@@ -37,6 +37,23 @@ Cylinder cyl(double x, double y, double r) {
   return c;
 }
 
+// A non-finite pose (which the NaN guards keep out of runs) is no undefined behaviour here: its
+// cell index was LLONG_MIN and the ring search overflowed (UBSan, contact.cpp clearance()).
+TEST(Contact, NonFinitePoseIsNoUndefinedBehaviour) {
+  World w = emptyWorld();
+  w.boxes.push_back(box(3.0, 0.0, 1.0, 1.0));
+  const ContactChecker cc(w);
+  for (const Pose2& X : {Pose2{std::nan(""), 0.0, 0.0}, Pose2{0.0, std::nan(""), 0.0}, Pose2{0.0, 0.0, std::nan("")}}) {
+    (void)cc.inContact(X, kBody);
+    (void)cc.contacts(X, kBody);
+    // No particular answer is right for a NaN pose (the separating-axis test finds no axis, so it
+    // may say 0); it must be an answer, within [0, search radius], after a bounded search.
+    const double d = cc.clearance(X, kBody, 20.0);
+    EXPECT_TRUE(d >= 0.0 && d <= 20.0) << d;
+  }
+  EXPECT_EQ(cc.clearance(Pose2{1e300, -1e300, 0.0}, kBody, 20.0), 20.0);  // far away: nothing closer
+}
+
 TEST(Contact, TouchingCountsOneCentimetreDoesNot) {
   World w = emptyWorld();
   w.boxes.push_back(box(1.15, 0, 1, 1));  // west face at x = 0.65: touching the front

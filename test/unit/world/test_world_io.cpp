@@ -2,6 +2,8 @@
 // fixture fails with a ConfigError naming file:line and the key path.
 #include <gtest/gtest.h>
 
+#include "support/temp_dir.h"
+
 #include <filesystem>
 #include <fstream>
 #include <queue>
@@ -180,7 +182,8 @@ TEST(WorldIo, Field1000) {
 // ---- Parsing details through small files written by the test ----------------------------------
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = std::string(IBIS_BINARY_DIR) + "/test_world_io_" + name + ".yaml";
+  static const test::TempDir dir("ibis_world_io");  // one per test process, removed at its exit
+  const std::string path = dir.file(name + ".yaml");
   std::ofstream(path) << text;
   return path;
 }
@@ -283,7 +286,15 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"bad_box_zmin.yaml", 8, "obstacles[0].z_min_m", "must be >= 0"},
                       BadCase{"bad_latitude.yaml", 4, "origin.latitude_deg", "must be in [-90, 90]"},
                       BadCase{"bad_top_key.yaml", 7, "robot", "unknown key"},
-                      BadCase{"bad_hole_depth.yaml", 8, "obstacles[0].depth_m", "must be > 0"}),
+                      BadCase{"bad_hole_depth.yaml", 8, "obstacles[0].depth_m", "must be > 0"},
+                      BadCase{"bad_duplicate_key.yaml", 9, "obstacles[1].radius_m", "duplicate key"},
+                      BadCase{"bad_hex_float.yaml", 9, "obstacles[1].radius_m", "must be a decimal number"},
+                      BadCase{"bad_octal.yaml", 9, "obstacles[1].y_m", "must be a decimal number"},
+                      BadCase{"bad_unclosed_quote.yaml", 2, "name", "quoted string is never closed"},
+                      BadCase{"bad_tag.yaml", 9, "obstacles[1].x_m", "explicit YAML tags (!!float)"},
+                      BadCase{"bad_huge_bounds.yaml", 3, "bounds.x_max_m", "world width (x_max_m - x_min_m) of 10005 m"},
+                      BadCase{"bad_origin_height.yaml", 4, "origin.height_m", "must be in [-1000, 10000] m"},
+                      BadCase{"bad_huge_obstacle.yaml", 8, "obstacles[0]", "a dimension of 1e+12 m"}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       std::string n = info.param.file;
       n = n.substr(4, n.size() - 9);  // strip "bad_" and ".yaml"
@@ -294,7 +305,7 @@ TEST(BadWorldFixtures, EveryFixtureIsCovered) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(kData))
     if (e.path().filename().string().rfind("bad_", 0) == 0) ++n;
-  EXPECT_EQ(n, 15);
+  EXPECT_EQ(n, 23);
 }
 
 }  // namespace

@@ -16,14 +16,22 @@ struct Where {
 
 class ConfigError : public std::runtime_error {
  public:
-  ConfigError(const Where& where, const std::string& message)
-      : std::runtime_error(where.str() + ": " + message), where_(where), message_(message) {}
+  /// The whole text (file name, key path, message) is made printable and bounded to one line
+  /// (format::printable), since all of it may come from the user's file.
+  ConfigError(const Where& where, const std::string& message);
   [[nodiscard]] const Where& where() const { return where_; }
   [[nodiscard]] const std::string& message() const { return message_; }
 
  private:
   Where where_;
   std::string message_;
+};
+
+/// A run that cannot go on: its state became non-finite (an estimate, a command). The input was
+/// accepted but drives the simulation out of what it can represent; apps report it and exit 1.
+class RunError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// Programmer errors (broken invariants): throws std::logic_error with the source location.

@@ -97,8 +97,23 @@ struct ExperimentSpec {
   std::vector<RunSpec> runs;
 };
 
+/// Limits of an experiment beyond the per-key ranges (README "Robustness").
+struct ExperimentLimits {
+  /// t_max_s / dt_s: 1e7 steps is 28 h of simulated time at 10 ms, a few GB of nothing useful beyond.
+  static constexpr double kMaxSteps = 1.0e7;
+};
+
 /// Loads and validates an experiment file and everything it names (world, robot, controller,
-/// teleop script). ConfigError with file:line: key on any problem.
+/// teleop script). ConfigError with file:line: key on any problem, including the cross-field checks:
+/// every fault starts before t_max_s; the goal lies farther than the goal tolerance from the start;
+/// the robot's footprint (platform length x width at the start pose) is clear of every obstacle and
+/// inside the world bounds; t_max_s / dt_s is at most ExperimentLimits::kMaxSteps; dt_s is no
+/// longer than the control period and every sensor period; names are usable as folder names.
 [[nodiscard]] ExperimentSpec loadExperiment(const std::string& path);
+
+/// Why the robot cannot start at start in `world` (its footprint overlaps an obstacle, named, or
+/// leaves the bounds), or "" when it can. loadExperiment uses it; sweeps can check each world with it.
+[[nodiscard]] std::string startFootprintProblem(const world::World& world, const sensors::RobotDescription& robot,
+                                                const Pose2& start);
 
 }  // namespace ibis::experiment

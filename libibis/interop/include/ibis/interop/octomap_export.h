@@ -17,8 +17,8 @@ struct OctomapExportStats {
 /// Voxelises boxes (with yaw), overhangs and cylinders: a voxel is occupied when its CENTRE lies
 /// inside a primitive (integer index loops, so no drift holes). With include_ground, adds a
 /// one-voxel ground layer just below ground_z_m over the bounds, with the holes cut out (a
-/// ground voxel whose centre lies over a hole is left unknown). Throws std::runtime_error when
-/// the file cannot be written, std::invalid_argument for resolution_m <= 0.
+/// ground voxel whose centre lies over a hole is left unknown). Writes atomically:
+/// io::OutputError when the file cannot be written; std::invalid_argument for resolution_m <= 0.
 OctomapExportStats exportOctomap(const world::World& world, const std::string& bt_path, double resolution_m = 0.1,
                                  bool include_ground = false);
 

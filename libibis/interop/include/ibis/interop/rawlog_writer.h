@@ -22,8 +22,8 @@ inline constexpr const char* kStepRecordLabel = "ibis_step";
 
 class RawlogWriter {
  public:
-  /// Opens (truncates) `path` and writes the comment. Throws std::runtime_error when the file
-  /// cannot be opened.
+  /// Writes to a temporary name beside `path` (io::AtomicPath) and the comment. io::OutputError when
+  /// it cannot; a failed write is an OutputError too.
   RawlogWriter(const std::string& path, const std::string& comment);
   ~RawlogWriter();
   RawlogWriter(const RawlogWriter&) = delete;
@@ -36,7 +36,9 @@ class RawlogWriter {
   void writeFrame(const SensorFrame& frame, const SensorSuiteSpec& spec, const Pose2& X_WB_truth, double t_s);
   /// Observations written so far (the leading comment not counted).
   [[nodiscard]] std::size_t count() const { return count_; }
-  /// Flushes and closes the file (also done by the destructor).
+  /// Flushes and closes the file, checks that it is complete and renames it to `path`
+  /// (io::OutputError when it cannot). The destructor does the same when no exception is in flight
+  /// (and only prints a failure), and drops the partial file when one is.
   void close();
 
  private:

@@ -24,7 +24,7 @@ namespace ibis::interop {
 [[nodiscard]] std::shared_ptr<mrpt::opengl::COpenGLScene> buildMrptScene(const world::World& world);
 
 /// Writes buildMrptScene(world) as a gz-compressed serialized COpenGLScene (the `.3Dscene` format
-/// SceneViewer3D opens). Throws std::runtime_error when the file cannot be written.
+/// SceneViewer3D opens), atomically: io::OutputError when the file cannot be written.
 void saveMrptScene(const world::World& world, const std::string& path);
 
 /// Ray casting through MRPT's COpenGLScene::traceRay on a scene made of traceable primitives

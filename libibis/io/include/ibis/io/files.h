@@ -53,6 +53,32 @@ class AtomicFile {
   bool committed_{false};
 };
 
+/// The same protocol for a writer that opens files by name (MRPT's gzip streams, OctoMap): write
+/// to tmpPath(), close it, then commit(), which checks that it is there, syncs and renames it over
+/// the target. Not committed, the temporary is removed and the target untouched.
+class AtomicPath {
+ public:
+  explicit AtomicPath(std::string path, AtomicFile::Sync sync = AtomicFile::Sync::Durable);
+  ~AtomicPath();
+  AtomicPath(const AtomicPath&) = delete;
+  AtomicPath& operator=(const AtomicPath&) = delete;
+
+  [[nodiscard]] const std::string& tmpPath() const { return tmp_; }
+  [[nodiscard]] const std::string& path() const { return path_; }
+  void commit();
+
+ private:
+  std::string path_, tmp_;
+  AtomicFile::Sync sync_;
+  bool committed_{false};
+};
+
+/// Reads the gzip file `file` (the temporary of an AtomicPath) to its end: OutputError naming
+/// `target` when it is truncated or corrupt. Writers that compress through a library which does not
+/// report the errors of its final flush (MRPT's CFileGZOutputStream ignores gzclose's result) call
+/// it before commit(), so a full disk cannot leave a torn rawlog behind an exit code of 0.
+void checkGzipFile(const std::string& file, const std::string& target);
+
 /// AtomicFile in one call.
 void writeFileAtomically(const std::string& path, const std::string& content,
                          AtomicFile::Sync sync = AtomicFile::Sync::Durable);

@@ -75,6 +75,9 @@ class Node {
   [[nodiscard]] const std::string& keyPath() const { return key_path_; }
   /// A path written in this file, resolved relative to the file's directory.
   [[nodiscard]] std::string resolvePath(const std::string& relative) const;
+  /// This scalar as the path of an input file (resolvePath), checked with io::checkInputFile: a
+  /// missing file, a directory, a FIFO, a device or a symlink loop is an error at this node.
+  [[nodiscard]] std::string inputFile() const;
   [[noreturn]] void fail(const std::string& message) const;
   [[nodiscard]] const YAML::Node& raw() const { return node_; }
 

@@ -18,10 +18,17 @@ namespace ibis::navigation {
 
 /// MRPT's CReactiveNavigationSystem for the IBIS-sized robot. `ini_file` is the .ini whose header
 /// names the @define lines (ROBOT_MAX_V, ROBOT_MAX_W, NAV_MAX_REF_DIST, SHAPE_XS, SHAPE_YS) that
-/// this function prepends; `cache_dir` receives MRPT's PTG collision-grid cache. Initialised.
+/// this function prepends; `cache_dir` keeps MRPT's PTG collision grids (ReacNavGrid_*.dat.gz,
+/// 4.3 MB) between runs, written there whole (through a private folder and a rename), never to the
+/// current directory. Initialised.
 [[nodiscard]] std::unique_ptr<mrpt::nav::CAbstractNavigator> makeMrptReactiveNavigator(
     mrpt::nav::CRobot2NavInterface& robot, const robot::PlatformParams& platform, double speed_max_mps,
     double yaw_rate_max_degps, const std::string& ini_file, const std::string& cache_dir);
+
+/// The per-user cache folder for the PTG grids: $XDG_CACHE_HOME/ibis/ptg, else ~/.cache/ibis/ptg
+/// (else a folder of this user's under the temporary directory); created with mode 0700 and
+/// refused (io::OutputError) unless it is a directory owned by this user.
+[[nodiscard]] std::string defaultPtgCacheDir();
 
 /// A regulated-pure-pursuit tracker of a fixed path, as an MRPT navigator (wheel speeds sent as
 /// CVehicleVelCmd_DiffDriven with the geometric track, like IbisNavigator).

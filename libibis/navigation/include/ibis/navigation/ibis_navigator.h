@@ -77,6 +77,7 @@ class IbisNavigator : public mrpt::nav::CWaypointsNavigator {
   /// and the sensor layout come from `robot_build` (the robot file).
   IbisNavigator(mrpt::nav::CRobot2NavInterface& robot, IbisSensorSource* sensors,
                 const control::ControllerParams& params, const SensorSuiteSpec& robot_build);
+  /// Also closes the navlog when one is open (see closeNavlog()).
   ~IbisNavigator() override;
 
   void initialize() override;
@@ -87,8 +88,12 @@ class IbisNavigator : public mrpt::nav::CWaypointsNavigator {
   void requestTeleoperation(const std::string& reason);
   /// Returns control to the semiautonomy (e.g. the GPS recovered and the setting allows it).
   void requestSemiautonomy();
-  /// Writes one mrpt::nav::CLogFileRecord per step (navlog-viewer format) to `path`.
+  /// Writes one mrpt::nav::CLogFileRecord per step (navlog-viewer format) to `path`, under a
+  /// temporary name until closeNavlog() (io::AtomicPath; io::OutputError when it cannot).
   void enableNavlog(const std::string& path);
+  /// Closes the navlog, checks that it is complete and renames it to its path (io::OutputError).
+  /// The destructor does it too when no exception is in flight, and only prints a failure.
+  void closeNavlog();
 
   [[nodiscard]] const control::ControllerOutput& lastOutput() const { return last_output_; }
   [[nodiscard]] bool hasOutput() const { return has_output_; }
@@ -115,7 +120,8 @@ class IbisNavigator : public mrpt::nav::CWaypointsNavigator {
   int steps_{0};
   Vec2 goal_W_{0.0, 0.0};
   SensorFrame fallback_frame_;  ///< built from senseObstacles() for plain CRobot2NavInterfaces
-  std::unique_ptr<mrpt::io::CFileGZOutputStream> navlog_;
+  struct Navlog;
+  std::unique_ptr<Navlog> navlog_;
 };
 
 }  // namespace ibis::navigation

@@ -72,8 +72,8 @@ struct BenchmarkOptions {
 
 /// Runs ompl::tools::Benchmark (each planner named as in omplPlannerNames) and writes its .log
 /// (readable by ompl_benchmark_statistics -> Planner Arena SQLite database) to log_path.
-/// Returns false when the file could not be written.
-bool runOmplBenchmark(const InflatedObstacles& obstacles, const Vec2& start, const Vec2& goal,
+/// The log is written atomically (io::AtomicFile): OutputError when it cannot be.
+void runOmplBenchmark(const InflatedObstacles& obstacles, const Vec2& start, const Vec2& goal,
                       const BenchmarkOptions& options, const std::string& log_path);
 
 }  // namespace ibis::planning

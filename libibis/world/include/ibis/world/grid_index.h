@@ -95,6 +95,7 @@ class GridIndex {
 
  private:
   [[nodiscard]] static int clampCell(double f, int lo, int hi) {
+    if (std::isnan(f)) return lo;  // a non-finite pose visits nothing (and never overflows a cast)
     return static_cast<int>(std::clamp(std::floor(f), static_cast<double>(lo), static_cast<double>(hi)));
   }
   static constexpr double kTinyDir = 1e-12;

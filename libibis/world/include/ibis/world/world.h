@@ -64,9 +64,20 @@ struct World {
   [[nodiscard]] std::size_t obstacleCount() const { return boxes.size() + cylinders.size() + holes.size(); }
 };
 
+/// Limits beyond the per-key ranges, checked by loadWorld() (README "Robustness"). The ray-cast
+/// and contact grids use 2 m cells, so a side of 2 km is a million cells per grid; the flat
+/// east-north frame of the GPS model is meant for a site, not a region.
+struct WorldLimits {
+  static constexpr double kMaxSide_m = 2000.0;         ///< x_max_m - x_min_m and y_max_m - y_min_m; obstacle dimensions
+  static constexpr double kMaxCoordinate_m = 1.0e5;    ///< |bound| (a site within 100 km of the origin)
+  static constexpr double kMaxGroundZ_m = 1000.0;      ///< |ground_z_m|
+  static constexpr double kMinOriginHeight_m = -1000.0;  ///< origin.height_m, ellipsoidal (Dead Sea shore -430 m)
+  static constexpr double kMaxOriginHeight_m = 10000.0;  ///< (Everest 8849 m)
+};
+
 /// Loads and validates a world file (maps/*.yaml). Throws ConfigError ("file:line: key: message")
 /// for unknown keys, wrong types, NaN, non-positive sizes, a start or goal inside an obstacle or
-/// outside the bounds.
+/// outside the bounds, and a world beyond WorldLimits.
 [[nodiscard]] World loadWorld(const std::string& path);
 
 /// True when the 2D point lies inside the footprint of a ground obstacle or hole (used to

@@ -1,0 +1,8 @@
+# Bad world fixture: a quoted name never closed swallows the keys after it (line 2)
+name: "bad
+bounds: {x_min_m: -5, x_max_m: 30, y_min_m: -10, y_max_m: 10}
+origin: {latitude_deg: 52.2, longitude_deg: 21.0, height_m: 100}
+start: {x_m: 0, y_m: 0, yaw_deg: 0}
+goal: {x_m: 20, y_m: 0}
+obstacles:
+  - {type: box, name: b1, x_m: 5, y_m: 0, length_m: 1, width_m: 1, height_m: 1}
