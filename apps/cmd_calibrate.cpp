@@ -17,7 +17,7 @@ void addCalibrateCommand(CLI::App& app, Commands& commands) {
   auto* cmd = app.add_subcommand(
       "calibrate", "Fit the controller's free gains to one run's reference indices (Ceres least squares, multi-start)");
   struct Args {
-    std::string experiment, run, base, out{"experiments/controllers/ibis_calibrated.yaml"};
+    std::string experiment, run, base, out;
     int seeds{3}, starts{4}, max_iterations{16};
     double diff_step{0.04};
     std::vector<std::string> params;
@@ -37,14 +37,18 @@ void addCalibrateCommand(CLI::App& app, Commands& commands) {
   cmd->add_option("--params", a->params, "Free parameters (comma separated; default: the documented set)")->delimiter(',');
   cmd->add_option("--base", a->base, "Controller file with the fixed values and start 0 (default: the experiment's)")
       ->check(inputFile());
-  cmd->add_option("--out", a->out, "Calibrated controller file")->capture_default_str();
+  cmd->add_option("--out", a->out, "Calibrated controller file to write (required: the shipped ibis_calibrated.yaml is never overwritten unless named)");
   cmd->add_flag("--list", a->list, "List the calibratable parameters and their bounds, then exit");
   cmd->callback([a, &commands] {
-    commands.selected = [a] {
+    commands.selected = [a, command_line = commands.command_line] {
       if (a->list) {
         for (const auto& c : calibration::calibrationCatalogue())
           std::cout << c.name << " [" << c.lo << ", " << c.hi << "] " << c.unit << ": " << c.doc << "\n";
         return 0;
+      }
+      if (a->out.empty()) {
+        std::cerr << "error: calibrate: --out FILE is required (where the calibrated controller file goes)\n";
+        return 2;
       }
       experiment::ExperimentSpec spec = experiment::loadExperiment(a->experiment);
       if (!a->base.empty()) {
@@ -67,15 +71,10 @@ void addCalibrateCommand(CLI::App& app, Commands& commands) {
       o.diff_step = a->diff_step;
       o.log = [](const std::string& line) { std::cerr << line << "\n"; };
 
+      // What was typed, then every setting it left at its default, so the header repeats the fit.
       std::ostringstream cmdline;
-      cmdline << "ibis calibrate " << a->experiment << " --run " << run->name << " --seeds " << a->seeds << " --starts "
-              << a->starts << " --max-iterations " << a->max_iterations << " --diff-step " << a->diff_step;
-      if (!a->params.empty()) {
-        cmdline << " --params ";
-        for (std::size_t i = 0; i < a->params.size(); ++i) cmdline << (i ? "," : "") << a->params[i];
-      }
-      if (!a->base.empty()) cmdline << " --base " << a->base;
-      cmdline << " --out " << a->out;
+      cmdline << command_line << "  (run " << run->name << ", seeds " << a->seeds << ", starts " << a->starts
+              << ", max iterations " << a->max_iterations << ", diff step " << a->diff_step << ")";
 
       const std::filesystem::path out_parent = std::filesystem::path(a->out).parent_path();
       if (!out_parent.empty()) io::createDirectories(out_parent.string());

@@ -12,7 +12,7 @@ namespace ibis::apps {
 void addDriveCommand(CLI::App& app, Commands& commands) {
   auto* cmd = app.add_subcommand("drive", "Drive the IBIS platform through a world from a time-stamped wheel-command file and print a per-sensor summary");
   struct Args {
-    std::string world, robot{"experiments/robots/ibis.yaml"}, teleop;
+    std::string world, robot{shippedDataFile("experiments/robots/ibis.yaml")}, teleop;
     double duration_s{-1.0}, dt_s{0.01};
     std::uint64_t seed{1};
   };

@@ -16,7 +16,7 @@ void addPlanCommand(CLI::App& app, Commands& commands) {
   auto* cmd = app.add_subcommand(
       "plan", "Plan from the world's start to its goal: exact shortest path and OMPL planners (RRT*, InformedRRT*, PRM*, BIT*), compared");
   struct Args {
-    std::string world, robot{"experiments/robots/ibis.yaml"}, out;
+    std::string world, robot{shippedDataFile("experiments/robots/ibis.yaml")}, out;
     std::vector<std::string> planners;
     double time_s{1.0}, margin_m{0.0};
     std::optional<std::uint64_t> iterations;

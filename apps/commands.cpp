@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdint>
+#include <filesystem>
 
 #include "ibis/core/error.h"
 #include "ibis/io/files.h"
@@ -10,6 +11,22 @@
 namespace ibis::apps {
 
 const char* versionString() { return "ibis 0.1.0"; }
+
+std::string quotedCommandLine(int argc, const char* const* argv) {
+  std::string line;
+  for (int i = 0; i < argc; ++i) {
+    std::string arg = i == 0 ? std::filesystem::path(argv[0]).filename().string() : std::string(argv[i]);
+    const bool plain = !arg.empty() && arg.find_first_not_of(
+        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=/.,:@%") == std::string::npos;
+    if (!plain) {  // single quotes; a quote inside becomes '\''
+      std::string q = "'";
+      for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      arg = q + "'";
+    }
+    line += (i ? " " : "") + arg;
+  }
+  return line;
+}
 
 const CLI::Validator& inputFile() {
   static const CLI::Validator v(

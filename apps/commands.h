@@ -4,15 +4,22 @@
 #include <functional>
 #include <string>
 
+#include "ibis/core/data_files.h"  // shippedDataFile: defaults that name a shipped file
+
 namespace ibis::apps {
 
 /// The subcommand chosen on the command line, to be run after parsing.
 struct Commands {
   std::function<int()> selected;
+  std::string command_line;  ///< the whole command line, shell-quoted (recorded in provenance files)
   int run() const { return selected ? selected() : 2; }
 };
 
 const char* versionString();
+
+/// argv as one shell-quoted line: what provenance files record, so that a run can be repeated.
+std::string quotedCommandLine(int argc, const char* const* argv);
+
 
 /// Validators for command-line values, with the rules of the files (README "Robustness"):
 ///  - inputFile(): a regular, readable file (io::checkInputFile: a directory, FIFO, device, symlink

@@ -9,12 +9,14 @@
 #include "commands.h"
 #include "ibis/core/error.h"
 #include "ibis/io/files.h"
+#include "ibis/sweep/executor.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"ibis: IBIS semiautonomy under sensor failures (simulator, controller, experiments)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(ibis::apps::versionString()));
   ibis::apps::Commands commands;
+  commands.command_line = ibis::apps::quotedCommandLine(argc, argv);
   ibis::apps::registerCommands(app, commands);
   try {
     app.parse(argc, argv);
@@ -28,6 +30,9 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const ibis::io::OutputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const ibis::sweep::ExecutionError& e) {  // a worker's run failed (its message names it)
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   } catch (const ibis::RunError& e) {

@@ -44,6 +44,9 @@ endfunction()
 
 ibis_module(core PUBLIC Eigen3::Eigen)
 target_compile_definitions(ibis_core PRIVATE IBIS_VERSION="${PROJECT_VERSION}" IBIS_GIT_REVISION="${IBIS_GIT_REVISION}")
+# core/data_files.h: where the shipped maps/ and experiments/ are found (installed or source tree).
+target_compile_definitions(ibis_core PRIVATE IBIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           IBIS_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}" IBIS_INSTALL_FULL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}")
 ibis_module(io PUBLIC ibis_core yaml-cpp PRIVATE ZLIB::ZLIB)
 ibis_module(world PUBLIC ibis_core PRIVATE ibis_io)
 ibis_module(robot PUBLIC ibis_world PRIVATE ibis_io)

@@ -352,7 +352,17 @@ def panel_goal(ax, df, tol):
     inner_legend(ax2, lines, loc="upper right", ncol=2)
 
 
+def not_recorded(ax, title):
+    """A panel whose columns the run did not record (ibis run --timeseries control)."""
+    ax.set_title(title)
+    ax.text(0.5, 0.5, "not recorded\n(ibis run --timeseries control)", transform=ax.transAxes,
+            ha="center", va="center", fontsize=8, color="0.4")
+    ax.set_yticks([])
+
+
 def panel_rangefinders(ax, df):
+    if not any(c.startswith("rf_") for c in df.columns):
+        return not_recorded(ax, "(e) rangefinders")
     t = df["t_s"]
     cols = [c for c in df.columns if c.startswith("rf_")]
     colours = plt.get_cmap("tab10").colors
@@ -367,6 +377,8 @@ def panel_rangefinders(ax, df):
 
 
 def panel_beams(ax, df):
+    if not any(c.startswith("scan_L") for c in df.columns):
+        return not_recorded(ax, "(f) scanner beams")
     t = df["t_s"]
     cols = [c for c in df.columns if c.startswith("scan_L")]
     # a sequential colour per angle (right to left) and a repeating dash pattern, so that
@@ -385,6 +397,8 @@ def panel_beams(ax, df):
 
 
 def panel_controls(ax, df, side, tag):
+    if f"u_{side}1_mps" not in df.columns:
+        return not_recorded(ax, f"{tag} {'left' if side == 'L' else 'right'}: sub-behaviours")
     t = df["t_s"]
     for j in range(1, 5):
         ax.plot(t, df[f"u_{side}{j}_mps"], color=SUB_COLOURS[j], lw=0.9, label=SUB_NAMES[j])

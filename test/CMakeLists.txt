@@ -43,7 +43,7 @@ ibis_unit_tests(sweep ibis_sweep ibis_io)
 ibis_unit_tests(calibration ibis_calibration ibis_io)
 ibis_unit_tests(replay ibis_replay ibis_experiment ibis_io mrpt::obs mrpt::io mrpt::nav)
 # Seeded mutation fuzzing of every loader through inputs::validateFile (IBIS_FUZZ_ITERATIONS).
-ibis_unit_tests(fuzz ibis_inputs ibis_io)
+ibis_unit_tests(fuzz ibis_inputs ibis_io ZLIB::ZLIB)
 
 # Module isolation: the controller's include path holds only core and io (and what they use), so
 # a controller source cannot include the world, the robot, the simulated sensors or the fault

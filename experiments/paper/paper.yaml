@@ -18,7 +18,7 @@ dt_s: 0.01
 runs:
   - name: sim1
     seed: 1
-    reference: {source: "study Table 1", E_m2s: 8533, S_mps: 0.284, s_m: 28.2, T_s: 38.8, vmax_mps: 1.34, vmean_mps: 0.726}
+    reference: {source: "study Table 1", fitted: true, E_m2s: 8533, S_mps: 0.284, s_m: 28.2, T_s: 38.8, vmax_mps: 1.34, vmean_mps: 0.726}
   - name: sim2
     seed: 1
     faults: [{sensor: FR, type: comm_error, onset_s: 1.0}]

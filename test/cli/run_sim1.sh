@@ -14,9 +14,13 @@ grep -q '"reached": true' "$tmp/a/sim1/summary.json" || { echo "FAIL: goal not r
 grep -q '"collisions": 0,' "$tmp/a/sim1/summary.json" || { echo "FAIL: collisions"; exit 1; }
 grep -q "study Table 1" "$tmp/out.txt" || { echo "FAIL: table lacks the study's reference row"; exit 1; }
 "$IBIS" run "$SRC/experiments/paper/sim1.yaml" --out "$tmp/b" > /dev/null || exit 1
-for f in summary.json timeseries.csv provenance.json; do
+for f in summary.json timeseries.csv; do
   cmp -s "$tmp/a/sim1/$f" "$tmp/b/sim1/$f" || { echo "FAIL: $f differs between two runs with the same seed"; exit 1; }
 done
+# provenance.json records the command line, which names each run's own --out: the rest is identical.
+cmp -s <(grep -v '"command_line"' "$tmp/a/sim1/provenance.json") <(grep -v '"command_line"' "$tmp/b/sim1/provenance.json") ||
+  { echo "FAIL: provenance.json differs between two runs with the same seed"; exit 1; }
+grep -q -- "--navlog $tmp/a.navlog" "$tmp/a/sim1/provenance.json" || { echo "FAIL: provenance lacks the command line"; exit 1; }
 "$IBIS" run "$SRC/experiments/paper/sim1.yaml" --out "$tmp/c" --seed 2 > /dev/null || exit 1
 cmp -s "$tmp/a/sim1/timeseries.csv" "$tmp/c/sim1/timeseries.csv" && { echo "FAIL: another seed gave identical noise"; exit 1; }
 # The project venv (scripts/setup.sh) unless IBIS_PYTHON names another interpreter.

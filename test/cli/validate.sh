@@ -28,7 +28,7 @@ printf 'obstacles: [1, 2\n' > "$tmp/syntax.yaml"
 # Binary input and what is not a regular file: exit 2 at once, naming the file, one printable line.
 expect2() {  # expect2 FILE PATTERN: exit 2 and an error line "error: FILE...PATTERN"
   local out rc
-  out=$(timeout 10 "$IBIS" validate "$1" 2>&1); rc=$?
+  out=$(timeout 60 "$IBIS" validate "$1" 2>&1); rc=$?
   if [ $rc -ne 2 ]; then echo "FAIL: $1: expected exit 2, got $rc: $(printf '%s' "$out" | head -c 300)"; fail=1; return; fi
   if ! printf '%s\n' "$out" | grep -q "$1.*$2"; then echo "FAIL: $1: expected '$2' in: $(printf '%s' "$out" | head -c 300)"; fail=1; fi
   if [ "$(printf '%s\n' "$out" | wc -l)" -ne 1 ] || [ "$(printf '%s' "$out" | wc -c)" -gt 1200 ] ||

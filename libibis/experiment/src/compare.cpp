@@ -43,6 +43,16 @@ BaselineSpec baselineFor(const std::string& name, const ExperimentSpec& spec, st
                     "unknown controller '" + name + "'; known: " + compareControllerNames());
 }
 
+/// A controller's output folder: its label without parentheses ("path_tracker(optimum)" ->
+/// "path_tracker_optimum"), so that the folder can be typed in a shell unquoted.
+std::string folderName(const std::string& label) {
+  std::string out;
+  for (char c : label)
+    if (c == '(') out += '_';
+    else if (c != ')') out += c;
+  return out;
+}
+
 std::string cell(double v, int prec) {
   if (std::isnan(v)) return "-";
   if (!std::isfinite(v)) return "inf";
@@ -72,7 +82,7 @@ std::vector<RunComparison> compareControllers(const ExperimentSpec& spec, const 
       variant.baseline = b;
       RunOutputs o;
       if (!options.out_dir.empty())
-        o.dir = options.out_dir + "/" + run.name + "/" + b.label();
+        o.dir = options.out_dir + "/" + run.name + "/" + folderName(b.label());
       ComparisonRow row;
       row.result = runOne(variant, run, o);
       row.path_length_ratio = row.result.indices.s_m / rc.optimum_length_m;
@@ -92,7 +102,10 @@ std::vector<RunComparison> compareControllers(const ExperimentSpec& spec, const 
 std::string formatComparisonMarkdown(const ExperimentSpec& spec, const std::vector<RunComparison>& cmp) {
   std::ostringstream os;
   for (const RunComparison& rc : cmp) {
-    os << "\n### " << spec.name << " / " << rc.run << " (optimum " << cell(rc.optimum_length_m, 2) << " m, "
+    // The optimum ends on the goal circle (a run ends there), so it is `ibis plan`'s optimum, which
+    // ends at the goal point, minus the goal tolerance.
+    os << "\n### " << spec.name << " / " << rc.run << " (optimum " << cell(rc.optimum_length_m, 2)
+       << " m from the start to the goal circle of radius " << cell(spec.controller.goal_reach_tolerance_m, 2) << " m, "
        << cell(rc.optimum_time_s, 1) << " s at the " << cell(spec.controller.semiautonomy_speed_max_mps, 2) << " m/s cap)\n\n";
     os << "| controller | E [m²s] | S [m/s] | s [m] | T [s] | vmax [m/s] | v̄ [m/s] | reached | collisions | min clearance [m] | s / optimum | T / optimum |\n";
     os << "|---|---:|---:|---:|---:|---:|---:|:---:|---:|---:|---:|---:|\n";

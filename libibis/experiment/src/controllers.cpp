@@ -33,6 +33,7 @@ class IbisDriver final : public Driver {
     nav_.enableNavlog(path);
     return true;
   }
+  void closeNavlog() override { nav_.closeNavlog(); }
 
  private:
   navigation::IbisNavigator nav_;

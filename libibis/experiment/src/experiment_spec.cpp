@@ -1,5 +1,7 @@
 #include "ibis/experiment/experiment_spec.h"
 
+#include "ibis/core/data_files.h"
+
 #include <algorithm>
 
 #include <filesystem>
@@ -28,9 +30,11 @@ ReferenceIndices parseReference(const io::Node& ref) {
   static const std::vector<std::string> kKeys = {"E_m2s", "S_mps", "s_m", "T_s", "vmax_mps", "vmean_mps"};
   std::vector<std::string> allowed = kKeys;
   allowed.push_back("source");
+  allowed.push_back("fitted");
   ref.allowKeys(allowed);
   ReferenceIndices r;
   r.source = ref.getString("source", "reference");
+  r.fitted = ref.getBool("fitted", false);
   for (const auto& k : kKeys)
     if (ref.has(k)) r.values[k] = ref.getDouble(k, 0.0, 0.0, 1e9);
   return r;
@@ -171,8 +175,7 @@ ExperimentSpec loadExperiment(const std::string& path) {
   if (root.has("failure_t_s")) s.failure_t_s = root.getDouble("failure_t_s", 0.0, 0.0, s.t_max_s);
   if (const auto f = root.find("faults")) s.faults = faults::parseFaults(*f, s.robot.sensors);
 
-  s.baseline.mrpt_config_file =
-      (std::filesystem::path(s.robot_file).parent_path() / "../baselines/reactive2d-ibis.ini").lexically_normal().string();
+  s.baseline.mrpt_config_file = shippedDataFile("experiments/baselines/reactive2d-ibis.ini");
   if (const auto b = root.find("baseline")) {
     b->allowKeys({"type", "planner", "margin_m", "plan_time_s", "iterations", "config", "yaw_rate_max_degps"});
     s.baseline.type = choiceOf(*b, "type", "ibis", ControllerRegistry::instance().names());

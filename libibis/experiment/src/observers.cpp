@@ -1,5 +1,7 @@
 #include "ibis/experiment/observers.h"
 
+#include <stdexcept>
+
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -119,16 +121,35 @@ std::vector<std::pair<std::string, int>> figureBeams(const ScannerSpec& sc) {
   return out;
 }
 
-TimeseriesObserver::TimeseriesObserver(const std::string& path, const SensorSuiteSpec& spec)
-    : file_(path), beams_(figureBeams(spec.scanner)) {
+TimeseriesColumns timeseriesColumnsFromString(const std::string& name) {
+  if (name == "none") return TimeseriesColumns::none;
+  if (name == "control") return TimeseriesColumns::control;
+  if (name == "full") return TimeseriesColumns::full;
+  throw std::invalid_argument("unknown time-series setting '" + name + "' (none, control, full)");
+}
+
+const char* toString(TimeseriesColumns c) {
+  switch (c) {
+    case TimeseriesColumns::none: return "none";
+    case TimeseriesColumns::control: return "control";
+    case TimeseriesColumns::full: return "full";
+  }
+  return "full";
+}
+
+TimeseriesObserver::TimeseriesObserver(const std::string& path, const SensorSuiteSpec& spec, TimeseriesColumns columns)
+    : file_(path), beams_(figureBeams(spec.scanner)), full_(columns == TimeseriesColumns::full) {
   std::ostream& out = file_.stream();
   out << std::setprecision(6);
   out << "t_s,x_m,y_m,yaw_rad,est_x_m,est_y_m,est_yaw_rad,est_std_x_m,est_std_y_m,est_std_yaw_rad,loc_error_m,"
          "speed_mps,goal_distance_m,goal_heading_error_rad,nearest_obstacle_m";
-  for (int j = 1; j <= 4; ++j) out << ",u_L" << j << "_mps,u_R" << j << "_mps";
+  if (full_)
+    for (int j = 1; j <= 4; ++j) out << ",u_L" << j << "_mps,u_R" << j << "_mps";
   out << ",u_L_mps,u_R_mps,wheel_L_mps,wheel_R_mps,c1,c2,c3,c4,water_tank,behaviour,mode";
-  for (const auto& b : beams_) out << ",scan_" << b.first << "_m";
-  for (const auto& r : spec.rangefinders) out << ",rf_" << r.name << "_m";
+  if (full_) {
+    for (const auto& b : beams_) out << ",scan_" << b.first << "_m";
+    for (const auto& r : spec.rangefinders) out << ",rf_" << r.name << "_m";
+  }
   out << ",bumper_contact,body_contact,scanner_failed,rangefinders_failed,faults_active\n";
 }
 
@@ -150,13 +171,16 @@ void TimeseriesObserver::onControl(const LoopView& view, const control::Controll
       << std::sqrt(std::max(0.0, cov(1, 1))) << ',' << std::sqrt(std::max(0.0, cov(2, 2))) << ','
       << (estimate.position() - truth.X_WB.position()).norm() << ',' << truth.v_mps << ',' << o.goal_distance_m << ','
       << o.goal_heading_error_rad << ',' << o.nearest_obstacle_m;
-  for (int j = 0; j < 4; ++j) out << ',' << o.sub_behaviour[j].left_mps << ',' << o.sub_behaviour[j].right_mps;
+  if (full_)
+    for (int j = 0; j < 4; ++j) out << ',' << o.sub_behaviour[j].left_mps << ',' << o.sub_behaviour[j].right_mps;
   out << ',' << o.command.left_mps << ',' << o.command.right_mps << ',' << truth.left_wheel_mps << ','
       << truth.right_wheel_mps;
   for (double c : o.weights) out << ',' << c;
   out << ',' << o.water_tank_level << ',' << control::toString(o.behaviour) << ',' << control::toString(o.mode);
-  for (const auto& b : beams_) out << ',' << (f.scan.valid[b.second] ? f.scan.range_m[b.second] : std::nan(""));
-  for (const auto& r : f.ranges) out << ',' << (r.echo ? r.range_m : std::nan(""));
+  if (full_) {
+    for (const auto& b : beams_) out << ',' << (f.scan.valid[b.second] ? f.scan.range_m[b.second] : std::nan(""));
+    for (const auto& r : f.ranges) out << ',' << (r.echo ? r.range_m : std::nan(""));
+  }
   bool bumper = false;
   for (const auto& b : f.bumpers) bumper = bumper || b.contact;
   out << ',' << bumper << ',' << view.bodyContact() << ',' << o.health.scanner_failed << ','

@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "ibis/core/error.h"
 #include "ibis/experiment/closed_loop.h"
 #include "ibis/experiment/controllers.h"
 #include "ibis/experiment/observers.h"
@@ -66,8 +67,11 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
   std::unique_ptr<RawlogObserver> rawlog;
   if (!outputs.dir.empty()) {
     io::createDirectories(outputs.dir);
-    timeseries = std::make_unique<TimeseriesObserver>(outputs.dir + "/timeseries.csv", spec.robot.sensors);
-    loop.addObserver(*timeseries);
+    if (outputs.timeseries != TimeseriesColumns::none) {
+      timeseries = std::make_unique<TimeseriesObserver>(outputs.dir + "/timeseries.csv", spec.robot.sensors,
+                                                        outputs.timeseries);
+      loop.addObserver(*timeseries);
+    }
   }
   if (!outputs.rawlog_file.empty()) {
     rawlog = std::make_unique<RawlogObserver>(
@@ -75,9 +79,12 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
         spec.robot.sensors);
     loop.addObserver(*rawlog);
   }
-  if (!outputs.navlog_file.empty()) (void)loop.driver().enableNavlog(outputs.navlog_file);
+  if (!outputs.navlog_file.empty() && !loop.driver().enableNavlog(outputs.navlog_file))
+    throw ConfigError(Where{"<command line>", 0, "--navlog"},
+                      "only the ibis controller writes a navlog; run '" + run.name + "' is driven by " + result.controller);
 
   loop.run();
+  if (!outputs.navlog_file.empty()) loop.driver().closeNavlog();  // a navlog that cannot be written whole: exit 1
 
   const LoopEndInfo end = loop.end();
   result.collisions = loop.simulation().collisions();
@@ -197,7 +204,7 @@ std::string formatResultsTable(const ExperimentSpec& spec, const std::vector<Run
     if (!ref) continue;
     os << std::left << std::setw(22) << ("  " + ref->source).substr(0, 21) << std::right;
     for (const auto& c : kIndexColumns) cell(referenceValue(ref, c.key), c.width, c.precision);
-    os << "\n" << std::left << std::setw(22) << "  difference" << std::right;
+    os << "\n" << std::left << std::setw(22) << (ref->fitted ? "  difference (fitted)" : "  difference") << std::right;
     for (const auto& c : kIndexColumns) {
       const double ours = c.get(r.indices), theirs = referenceValue(ref, c.key);
       std::ostringstream d;
@@ -238,6 +245,12 @@ std::string formatResultsTable(const ExperimentSpec& spec, const std::vector<Run
     }
     os << "\n  total: " << total_match << " of " << total << " pairwise orderings match\n";
   }
+  bool any_fitted = false;
+  for (const RunResult& r : results)
+    if (const auto ref = referenceOf(r.name)) any_fitted = any_fitted || ref->fitted;
+  if (any_fitted)
+    os << "\n(fitted): the controller's free gains were calibrated to this reference (ibis calibrate), so its\n"
+          "difference shows the quality of the fit; the other differences are predictions.\n";
   return os.str();
 }
 

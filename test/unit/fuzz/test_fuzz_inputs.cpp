@@ -9,7 +9,6 @@
 // budget; scripts/sanitize.sh runs a larger one under ASan + UBSan. IBIS_FUZZ_KEEP=DIR keeps the
 // mutants that fail there, to replay with `ibis validate`.
 #include <gtest/gtest.h>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -24,6 +23,7 @@
 #include "ibis/core/error.h"
 #include "ibis/core/format.h"
 #include "ibis/inputs/validate.h"
+#include "support/memory_limit.h"
 #include "support/temp_dir.h"
 
 namespace ibis {
@@ -31,20 +31,6 @@ namespace {
 
 namespace fs = std::filesystem;
 const fs::path kSrc = IBIS_SOURCE_DIR;
-
-/// A mutant that makes a loader allocate without bound ends this process with bad_alloc (a test
-/// failure naming the mutant) instead of taking the machine's memory. Under AddressSanitizer, which
-/// reserves a vast address space, scripts/sanitize.sh sets hard_rss_limit_mb instead.
-void limitMemory() {
-#if !defined(__SANITIZE_ADDRESS__)
-  const rlim_t limit = rlim_t{4} << 30;
-  rlimit r{};
-  if (::getrlimit(RLIMIT_AS, &r) == 0 && (r.rlim_cur == RLIM_INFINITY || r.rlim_cur > limit)) {
-    r.rlim_cur = limit;
-    ::setrlimit(RLIMIT_AS, &r);
-  }
-#endif
-}
 
 int iterations() {
   const char* e = std::getenv("IBIS_FUZZ_ITERATIONS");
@@ -179,7 +165,7 @@ struct Outcome {
 Outcome fuzz(const std::vector<fs::path>& files, std::uint64_t seed, bool digits) {
   const std::vector<Seed> seeds = corpus(files);
   int valid = 0, refused = 0;
-  limitMemory();
+  test::limitAddressSpace();
   const test::TempDir tmp("ibis_fuzz");
   std::mt19937_64 rng(seed);
   for (int it = 0; it < iterations(); ++it) {

@@ -39,6 +39,8 @@ class Driver {
   virtual void requestSemiautonomy() {}
   /// Writes an MRPT navlog (one CLogFileRecord per control step); false when not supported.
   virtual bool enableNavlog(const std::string& /*path*/) { return false; }
+  /// Finishes the navlog (io::OutputError when it cannot be written whole).
+  virtual void closeNavlog() {}
 };
 
 /// What a controller factory may use.

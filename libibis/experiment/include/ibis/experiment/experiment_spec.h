@@ -35,6 +35,9 @@ namespace ibis::experiment {
 /// Index values a run is compared against (e.g. the study's Table 1).
 struct ReferenceIndices {
   std::string source;
+  /// `fitted: true`: the controller's gains were calibrated to this reference, so the run's
+  /// difference to it measures the fit, not a prediction (the console table says so).
+  bool fitted{false};
   std::map<std::string, double> values;  ///< keys as in summary.json: E_m2s, S_mps, s_m, T_s, vmax_mps, vmean_mps
 };
 

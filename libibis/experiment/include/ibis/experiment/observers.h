@@ -81,16 +81,25 @@ class LocalisationObserver final : public LoopObserver {
 /// The 11 scanner beams of the study's Fig. 4f: L-50, L-40, ..., L+50, as (column label, beam index).
 [[nodiscard]] std::vector<std::pair<std::string, int>> figureBeams(const ScannerSpec& scanner);
 
+/// Which columns timeseries.csv holds (docs/outputs.md): `full` every column; `control` the
+/// controller's view without the per-sensor ranges and the per-sub-behaviour wheel speeds (about a
+/// third of the size); `none` no file.
+enum class TimeseriesColumns { none, control, full };
+[[nodiscard]] TimeseriesColumns timeseriesColumnsFromString(const std::string& name);  // throws std::invalid_argument
+[[nodiscard]] const char* toString(TimeseriesColumns c);
+
 class TimeseriesObserver final : public LoopObserver {
  public:
   /// Writes `path` (atomically: it appears complete when the run ends, or not at all).
-  TimeseriesObserver(const std::string& path, const SensorSuiteSpec& sensors);
+  TimeseriesObserver(const std::string& path, const SensorSuiteSpec& sensors,
+                     TimeseriesColumns columns = TimeseriesColumns::full);
   void onControl(const LoopView& view, const control::ControllerOutput& out, double t_s, double period_s) override;
   void onEnd(const LoopView& view, const LoopEndInfo& end, RunResult& result) override;
 
  private:
   io::AtomicFile file_;
   std::vector<std::pair<std::string, int>> beams_;
+  bool full_{true};
 };
 
 class RawlogObserver final : public LoopObserver {

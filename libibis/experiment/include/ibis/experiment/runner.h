@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ibis/experiment/experiment_spec.h"
+#include "ibis/experiment/observers.h"
 #include "ibis/faults/detection_scoring.h"
 #include "ibis/metrics/indices.h"
 
@@ -19,6 +20,7 @@ struct RunOutputs {
   std::string rawlog_file;  ///< MRPT rawlog (observations only); empty = none
   std::string navlog_file;  ///< MRPT navlog (CLogFileRecord per control step); empty = none
   std::string command_line; ///< recorded in provenance.json
+  TimeseriesColumns timeseries{TimeseriesColumns::full};  ///< timeseries.csv in `dir` (none: not written)
 };
 
 struct RunResult {
