@@ -64,6 +64,7 @@ void registerCommands(CLI::App& app, Commands& commands) {
   addCalibrateCommand(app, commands);
   addReplayCommand(app, commands);
   addRawlogCommand(app, commands);
+  addDefaultsCommand(app, commands);
 }
 
 }  // namespace ibis::apps

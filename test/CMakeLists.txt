@@ -63,6 +63,11 @@ foreach(forbidden world/world.h robot/platform.h sensors/sensor_suite.h faults/f
                        FAIL_REGULAR_EXPRESSION "ibis/control/ibis_controller.h: No such file")
 endforeach()
 
+# No function in libibis/ or apps/ longer than 100 lines (scripts/dev/function_lengths.py exits 1
+# and names each offender).
+add_test(NAME lint.function_lengths COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/dev/function_lengths.py libibis apps
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # Command-line tests (exit codes, error messages) live in test/cli/*.sh
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(t ${cli_tests})

@@ -13,6 +13,7 @@
 
 #include "ibis/core/error.h"
 #include "ibis/core/rng.h"
+#include "ibis/control/params_table.h"
 
 namespace ibis::calibration {
 namespace {
@@ -28,46 +29,25 @@ using control::ControllerParams;
 double CalibParam::toPhysical(double u) const { return lo + (hi - lo) * std::clamp(u, 0.0, 1.0); }
 
 const std::vector<CalibParam>& calibrationCatalogue() {
-  // Captureless lambdas convert to the plain function pointers of CalibParam.
-  static const std::vector<CalibParam> k = {
-      {"semiautonomy_speed_max_mps", 1.0, 1.6, "m/s", "wheel-command cap in semiautonomy (vmax)",
-       [](const ControllerParams& p) { return p.semiautonomy_speed_max_mps; },
-       [](ControllerParams& p, double v) { p.semiautonomy_speed_max_mps = v; }},
-      {"speed.proximity_slowdown_m", 1.0, 8.0, "m", "footprint clearance below which V ramps down",
-       [](const ControllerParams& p) { return p.speed.proximity_slowdown_m; },
-       [](ControllerParams& p, double v) { p.speed.proximity_slowdown_m = v; }},
-      {"speed.proximity_speed_min", 0.1, 0.8, "", "V share kept right beside an obstacle",
-       [](const ControllerParams& p) { return p.speed.proximity_speed_min; },
-       [](ControllerParams& p, double v) { p.speed.proximity_speed_min = v; }},
-      {"speed.goal_slowdown_distance_m", 1.0, 8.0, "m", "V ramps down inside this goal distance",
-       [](const ControllerParams& p) { return p.speed.goal_slowdown_distance_m; },
-       [](ControllerParams& p, double v) { p.speed.goal_slowdown_distance_m = v; }},
-      {"speed.obstacle_slowdown_distance_m", 3.0, 12.0, "m", "braking distance for an obstacle on the path",
-       [](const ControllerParams& p) { return p.speed.obstacle_slowdown_distance_m; },
-       [](ControllerParams& p, double v) { p.speed.obstacle_slowdown_distance_m = v; }},
-      {"vfh.safety_distance_m", 0.0, 0.6, "m", "VFH obstacle enlargement on top of robot_radius_m",
-       [](const ControllerParams& p) { return p.vfh.safety_distance_m; },
-       [](ControllerParams& p, double v) { p.vfh.safety_distance_m = v; }},
-      {"heading.gain_per_s", 0.4, 2.0, "1/s", "K_psi (vfh.heading_gain_per_s = K_psi / c3 follows)",
-       [](const ControllerParams& p) { return p.heading.gain_per_s; },
-       [](ControllerParams& p, double v) {
-         p.heading.gain_per_s = v;
-         // params.h: K3 = K_psi / c3* so that c1 u1 + c3 u3 steers at the VFH direction with K_psi.
-         if (p.weights.c3 > 0.0) p.vfh.heading_gain_per_s = v / p.weights.c3;
-       }},
-      {"speed.avoid_speed_share", 0.3, 0.9, "", "forward share of V carried by sub-behaviours 3 and 4",
-       [](const ControllerParams& p) { return p.speed.avoid_speed_share; },
-       [](ControllerParams& p, double v) { p.speed.avoid_speed_share = v; }},
-      {"vfh.wide_valley_deg", 8.0, 40.0, "deg", "s_max: candidate offset inside a wide valley",
-       [](const ControllerParams& p) { return rad2deg(p.vfh.wide_valley_rad); },
-       [](ControllerParams& p, double v) { p.vfh.wide_valley_rad = deg2rad(v); }},
-      {"braitenberg.turn_gain", 0.5, 3.0, "", "crossed inhibition gain of the rangefinders",
-       [](const ControllerParams& p) { return p.braitenberg.turn_gain; },
-       [](ControllerParams& p, double v) { p.braitenberg.turn_gain = v; }},
-      {"water_tank.capacity_m", 1.0, 8.0, "m", "WaterTank overflow level",
-       [](const ControllerParams& p) { return p.water_tank.capacity_m; },
-       [](ControllerParams& p, double v) { p.water_tank.capacity_m = v; }},
-  };
+  // The calibratable rows of the controller's table, in table order, with their bounds.
+  static const std::vector<CalibParam> k = [] {
+    std::vector<CalibParam> out;
+    for (const auto& f : control::controllerTable().rows()) {
+      if (!f.calibratable) continue;
+      const io::Field<ControllerParams>* row = &f;
+      CalibParam c{f.key, f.calibration.lo, f.calibration.hi, f.unit, f.doc,
+                   [row](const ControllerParams& p) { return row->get(p); },
+                   [row](ControllerParams& p, double v) { row->set(p, v); }};
+      if (f.key == "heading.gain_per_s")
+        c.set = [row](ControllerParams& p, double v) {
+          row->set(p, v);
+          // params.h: K3 = K_psi / c3* so that c1 u1 + c3 u3 steers at the VFH direction with K_psi.
+          if (p.weights.c3 > 0.0) p.vfh.heading_gain_per_s = v / p.weights.c3;
+        };
+      out.push_back(std::move(c));
+    }
+    return out;
+  }();
   return k;
 }
 

@@ -1,62 +1,248 @@
 #include "ibis/sensors/robot_file.h"
-#include "ibis/core/format.h"
 
 #include <cmath>
 #include <map>
-#include <sstream>
-#include <tuple>
 
+#include "ibis/core/format.h"
+#include "ibis/io/field_table.h"
 #include "ibis/io/yaml.h"
 
 namespace ibis::sensors {
 namespace {
 
 using io::Node;
-constexpr double kInf = Node::kInf;
+using io::Range;
 constexpr double kMaxRateHz = 1000.0;
 constexpr double kEnvelopeMarginM = 0.5;
+constexpr double kMaxBodyM = 20.0;
+const Range kRate = Range::above(0, kMaxRateHz);
+const Range kNoise = Range::closed(0, 10);  // metres; a 10 m noise is already no sensor
 
-// Required number in the open interval (lo, hi) (the Node helpers are closed intervals).
-double requireOpen(const Node& n, const std::string& key, double lo, double hi) {
-  const Node c = n.at(key);
-  const double v = c.asDouble();
-  if (!(v > lo && v < hi)) c.fail("must be in (" + format::general(lo) + ", " + format::general(hi) + "), got " + format::general(v));
-  return v;
+// --- one table per part of the robot file
+const io::FieldTable<MountPose>& mountTable() {
+  using M = MountPose;
+  const double reach = 0.5 * kMaxBodyM + kEnvelopeMarginM;  // the body-relative check follows
+  static const io::FieldTable<M> t({
+      io::real<M>(IBIS_FIELD(M, x_m), "m", Range::closed(-reach, reach), "forward of the body origin (within the body box + 0.5 m)").req(),
+      io::real<M>(IBIS_FIELD(M, y_m), "m", Range::closed(-reach, reach), "left of the body origin (within the body box + 0.5 m)").req(),
+      io::real<M>(IBIS_FIELD(M, z_m), "m", Range::closed(0, kMaxBodyM + kEnvelopeMarginM), "above the ground (up to the body height + 0.5 m)").req(),
+      io::angle<M>("yaw_deg", IBIS_MEMBER(M, yaw_rad), Range::closed(-360, 360), "heading of the sensor's x axis, positive left"),
+      io::angle<M>("pitch_deg", IBIS_MEMBER(M, pitch_rad), Range::open(-90, 90), "tilt, positive DOWN"),
+      io::angle<M>("roll_deg", IBIS_MEMBER(M, roll_rad), Range::closed(-180, 180), "roll about the sensor's x axis (ZYX order)"),
+  });
+  return t;
 }
 
-double requirePositive(const Node& n, const std::string& key, double hi = kInf) {
-  const Node c = n.at(key);
-  const double v = c.asDouble();
-  if (!(v > 0.0)) c.fail("must be > 0, got " + format::general(v));
-  if (v > hi) c.fail("must be <= " + format::general(hi) + ", got " + format::general(v));
-  return v;
+const io::FieldTable<robot::PlatformParams>& platformTable() {
+  using P = robot::PlatformParams;
+  const Range body = Range::above(0, kMaxBodyM);
+  static const io::FieldTable<P> t({
+      io::real<P>(IBIS_FIELD(P, mass_kg), "kg", Range::above(0, 100000), "mass of the robot").req(),
+      io::real<P>("length_m", IBIS_MEMBER(P, body.length_m), "m", body, "body length (the footprint)").req(),
+      io::real<P>("width_m", IBIS_MEMBER(P, body.width_m), "m", body, "body width").req(),
+      io::real<P>("height_m", IBIS_MEMBER(P, body.height_m), "m", body, "body height").req(),
+      io::real<P>("track_m", IBIS_MEMBER(P, body.track_m), "m", body, "distance of the left and right wheel centres (<= width_m)").req(),
+      io::real<P>(IBIS_FIELD(P, wheel_speed_max_mps), "m/s", Range::above(0, 50), "top wheel surface speed").req(),
+      io::real<P>(IBIS_FIELD(P, wheel_accel_max_mps2), "m/s^2", Range::above(0, 100), "wheel acceleration limit").req(),
+      io::real<P>(IBIS_FIELD(P, wheel_lag_tau_s), "s", Range::closed(0, 60), "first-order wheel-speed lag (0: instantaneous)").req(),
+      io::real<P>(IBIS_FIELD(P, slip_track_factor), "", Range::closed(1, 10), "effective / geometric track: skid-steer slip").req(),
+      io::real<P>(IBIS_FIELD(P, encoder_scale_error), "", Range::open(-0.5, 0.5), "encoders over-read wheel travel by this fraction").req(),
+  });
+  return t;
 }
 
-double requireRate(const Node& n) { return requirePositive(n, "rate_hz", kMaxRateHz); }
-
-double requireNoise(const Node& n, const std::string& key) { return n.requireDouble(key, 0.0); }
-
-double requireDeg(const Node& n, const std::string& key, double lo_deg, double hi_deg) {
-  return deg2rad(n.requireDouble(key, lo_deg, hi_deg));
+template <class T>
+io::Field<T> nameRow(bool required) {
+  io::Field<T> f = io::text<T>(IBIS_FIELD(T, name), "unique sensor name (no spaces or '/'; names the random stream and the logs)");
+  f.required = required;
+  return f;
 }
 
-std::string requireName(const Node& n) {
-  const Node c = n.at("name");
+/// The rows of a ranging sensor: name, mount, `extra`, then the range limits (up to max_m).
+template <class S>
+std::vector<io::Field<S>> rangingRows(double max_m, std::vector<io::Field<S>> extra) {
+  std::vector<io::Field<S>> r{nameRow<S>(true), io::custom<S>(IBIS_NESTED(S, mount, mountTable()), "", "mount pose on the body").req()};
+  for (auto& e : extra) r.push_back(std::move(e));
+  r.push_back(io::real<S>(IBIS_FIELD(S, range_min_m), "m", Range::closed(0, max_m), "shortest range (< range_max_m)").req());
+  r.push_back(io::real<S>(IBIS_FIELD(S, range_max_m), "m", Range::above(0, max_m), "longest range").req());
+  return r;
+}
+
+const io::FieldTable<RangefinderSpec>& rangefinderTable() {
+  using S = RangefinderSpec;
+  static const io::FieldTable<S> t([] {
+    auto r = rangingRows<S>(1000, {});
+    r.push_back(io::real<S>(IBIS_FIELD(S, noise_std_m), "m", kNoise, "range noise, standard deviation").req());
+    r.push_back(io::real<S>(IBIS_FIELD(S, rate_hz), "Hz", kRate, "readings per second").req());
+    return r;
+  }());
+  return t;
+}
+
+const io::FieldTable<RadarSpec>& radarTable() {
+  using S = RadarSpec;
+  static const io::FieldTable<S> t([] {
+    auto r = rangingRows<S>(1000, {io::angle<S>("cone_half_angle_deg", IBIS_MEMBER(S, cone_half_angle_rad), Range::open(0, 90),
+                                                "half angle of the detection cone").req()});
+    r.push_back(io::real<S>(IBIS_FIELD(S, rate_hz), "Hz", kRate, "readings per second").req());
+    return r;
+  }());
+  return t;
+}
+
+const io::FieldTable<ScannerSpec>& scannerTable() {
+  using S = ScannerSpec;
+  static const io::FieldTable<S> t([] {
+    auto r = rangingRows<S>(10000, {io::integer<S>(IBIS_FIELD(S, beams), "", Range::closed(2, 100000), "number of beams over the field of view").req(),
+                                    io::angle<S>("fov_deg", IBIS_MEMBER(S, fov_rad), Range::above(0, 360), "field of view").req()});
+    r.push_back(io::real<S>(IBIS_FIELD(S, noise_std_m), "m", kNoise, "range noise, standard deviation").req());
+    r.push_back(io::real<S>(IBIS_FIELD(S, rate_hz), "Hz", kRate, "scans per second").req());
+    return r;
+  }());
+  return t;
+}
+
+const io::FieldTable<BumperSpec>& bumperTable();
+void parseSide(const Node& n, BumperSpec& s) { s.front = io::detail::readText(*bumperTable().find("side"), n) == "front"; }
+void emitSide(YAML::Emitter& e, const BumperSpec& s) { e << (s.front ? "front" : "rear"); }
+
+const io::FieldTable<BumperSpec>& bumperTable() {
+  using S = BumperSpec;
+  static const io::FieldTable<S> t({
+      nameRow<S>(true),
+      io::custom<S>("side", parseSide, emitSide, nullptr, "", "the face the strip covers", {"front", "rear"}).req(),
+      io::real<S>(IBIS_FIELD(S, depth_m), "m", Range::above(0, 0.5 * kMaxBodyM), "depth of the strip (<= half the body length)").req(),
+  });
+  return t;
+}
+
+const io::FieldTable<GpsSpec>& gpsTable() {
+  using S = GpsSpec;
+  static const io::FieldTable<S> t({
+      nameRow<S>(false),
+      io::real<S>(IBIS_FIELD(S, rate_hz), "Hz", kRate, "fixes per second").req(),
+      io::real<S>(IBIS_FIELD(S, noise_std_m), "m", Range::closed(0, 100), "horizontal noise per axis, standard deviation").req(),
+      io::real<S>(IBIS_FIELD(S, noise_vertical_std_m), "m", Range::closed(0, 100), "vertical noise, standard deviation").req(),
+      io::custom<S>(IBIS_NESTED(S, antenna, mountTable()), "", "antenna position (the lever arm)").req(),
+      io::integer<S>(IBIS_FIELD(S, satellites), "", Range::closed(4, 64), "satellites in view (a 3D fix needs >= 4)").req(),
+      io::real<S>(IBIS_FIELD(S, hdop), "", Range::above(0, 100), "horizontal dilution of precision").req(),
+  });
+  return t;
+}
+
+const io::FieldTable<CompassSpec>& compassTable() {
+  using S = CompassSpec;
+  static const io::FieldTable<S> t({
+      nameRow<S>(false),
+      io::real<S>(IBIS_FIELD(S, rate_hz), "Hz", kRate, "readings per second").req(),
+      io::angle<S>("noise_std_deg", IBIS_MEMBER(S, noise_std_rad), Range::closed(0, 180), "heading noise, standard deviation").req(),
+  });
+  return t;
+}
+
+const io::FieldTable<InclinometerSpec>& inclinometerTable() {
+  using S = InclinometerSpec;
+  static const io::FieldTable<S> t({
+      nameRow<S>(false),
+      io::real<S>(IBIS_FIELD(S, rate_hz), "Hz", kRate, "readings per second").req(),
+      io::angle<S>("noise_std_deg", IBIS_MEMBER(S, noise_std_rad), Range::closed(0, 90), "pitch/roll noise, standard deviation").req(),
+  });
+  return t;
+}
+
+const io::FieldTable<ImuSpec>& imuTable() {
+  using S = ImuSpec;
+  static const io::FieldTable<S> t({
+      nameRow<S>(false),
+      io::real<S>(IBIS_FIELD(S, rate_hz), "Hz", kRate, "samples per second").req(),
+      io::angle<S>("gyro_noise_std_degps", IBIS_MEMBER(S, gyro_noise_std_radps), Range::closed(0, 1000), "gyro noise, standard deviation", "deg/s").req(),
+      io::angle<S>("gyro_bias_degps", IBIS_MEMBER(S, gyro_bias_radps), Range::closed(-1000, 1000), "gyro bias", "deg/s").req(),
+      io::real<S>(IBIS_FIELD(S, accel_noise_std_mps2), "m/s^2", Range::closed(0, 100), "accelerometer noise, standard deviation").req(),
+  });
+  return t;
+}
+
+const io::FieldTable<OdometrySpec>& odometryTable() {
+  using S = OdometrySpec;
+  static const io::FieldTable<S> t({nameRow<S>(false), io::real<S>(IBIS_FIELD(S, rate_hz), "Hz", kRate, "samples per second").req()});
+  return t;
+}
+
+/// A list of sensors of one kind, each read and written by `table`.
+template <class S>
+void readList(const Node& n, std::vector<S>& out, const io::FieldTable<S>& table) {
+  n.expectSequence();
+  out.clear();
+  for (std::size_t i = 0; i < n.size(); ++i) table.read(n[i], out.emplace_back());
+}
+template <class S>
+void writeList(YAML::Emitter& e, const std::vector<S>& v, const io::FieldTable<S>& table) {
+  e << YAML::BeginSeq;
+  for (const S& s : v) {
+    e << YAML::Flow;
+    table.write(e, s, false);
+  }
+  e << YAML::EndSeq;
+}
+
+const io::FieldTable<RobotDescription>& robotTable() {
+  using R = RobotDescription;
+  static const io::FieldTable<R> t({
+      io::text<R>(IBIS_FIELD(R, name), "name of the robot").req(),
+      io::custom<R>(IBIS_NESTED(R, platform, platformTable()), "", "the skid-steer platform (see platform)").req(),
+      io::section<R>("sensors", "the sensor suite").req(),
+      io::custom<R>(IBIS_NESTED(R, sensors.scanner, scannerTable()), "", "the 2D laser scanner").req(),
+      io::custom<R>("sensors.rangefinders", [](const Node& n, R& r) { readList(n, r.sensors.rangefinders, rangefinderTable()); },
+                    [](YAML::Emitter& e, const R& r) { writeList(e, r.sensors.rangefinders, rangefinderTable()); },
+                    nullptr, "", "the laser rangefinders (at least one)").req(),
+      io::custom<R>("sensors.radars", [](const Node& n, R& r) { readList(n, r.sensors.radars, radarTable()); },
+                    [](YAML::Emitter& e, const R& r) { writeList(e, r.sensors.radars, radarTable()); }, nullptr, "",
+                    "the radar presence sensors").req(),
+      io::custom<R>("sensors.bumpers", [](const Node& n, R& r) { readList(n, r.sensors.bumpers, bumperTable()); },
+                    [](YAML::Emitter& e, const R& r) { writeList(e, r.sensors.bumpers, bumperTable()); }, nullptr, "",
+                    "the tactile bumpers").req(),
+      io::custom<R>(IBIS_NESTED(R, sensors.gps, gpsTable()), "", "the GPS receiver").req(),
+      io::custom<R>(IBIS_NESTED(R, sensors.compass, compassTable()), "", "the compass").req(),
+      io::custom<R>(IBIS_NESTED(R, sensors.inclinometer, inclinometerTable()), "", "the inclinometer").req(),
+      io::custom<R>(IBIS_NESTED(R, sensors.imu, imuTable()), "", "the inertial measurement unit").req(),
+      io::custom<R>(IBIS_NESTED(R, sensors.odometry, odometryTable()), "", "the wheel odometry").req(),
+  });
+  return t;
+}
+
+// --- what one row cannot say: limits relative to the body, range order, unique names
+void checkName(const Node& owner) {
+  if (!owner.has("name")) return;
+  const Node c = owner.at("name");
   const std::string s = c.asString();
   if (s.empty()) c.fail("must not be empty");
   for (char ch : s)
     if (ch == ' ' || ch == '\t' || ch == '/') c.fail("must not contain spaces or '/', got '" + s + "'");
-  return s;
+}
+
+void checkMount(const Node& m, const MountPose& p, const BodySpec& body) {
+  const double hx = 0.5 * body.length_m + kEnvelopeMarginM, hy = 0.5 * body.width_m + kEnvelopeMarginM;
+  const auto within = [&](const char* key, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi))
+      m.at(key).fail("must be in [" + format::general(lo) + ", " + format::general(hi) + "], got " + format::general(v));
+  };
+  within("x_m", p.x_m, -hx, hx);
+  within("y_m", p.y_m, -hy, hy);
+  within("z_m", p.z_m, 0.0, body.height_m + kEnvelopeMarginM);
+}
+
+void checkRanges(const Node& n, double lo, double hi) {
+  if (!(lo < hi)) n.at("range_min_m").fail("must be < range_max_m (" + format::general(hi) + "), got " + format::general(lo));
 }
 
 // Sensor names are unique across the whole suite (they name the random streams and the logs).
 class NameRegistry {
  public:
   void add(const Node& owner, const std::string& name) {
+    checkName(owner);
     const auto it = seen_.find(name);
     const Node where = owner.has("name") ? owner.at("name") : owner;
-    if (it != seen_.end())
-      where.fail("duplicate sensor name '" + name + "' (first used at " + it->second + ")");
+    if (it != seen_.end()) where.fail("duplicate sensor name '" + name + "' (first used at " + it->second + ")");
     seen_.emplace(name, where.where().str());
   }
 
@@ -64,186 +250,55 @@ class NameRegistry {
   std::map<std::string, std::string> seen_;
 };
 
-MountPose parseMount(const Node& m, const BodySpec& body) {
-  m.allowKeys({"x_m", "y_m", "z_m", "yaw_deg", "pitch_deg", "roll_deg"});
-  MountPose p;
-  const double hx = 0.5 * body.length_m + kEnvelopeMarginM;
-  const double hy = 0.5 * body.width_m + kEnvelopeMarginM;
-  p.x_m = m.requireDouble("x_m", -hx, hx);
-  p.y_m = m.requireDouble("y_m", -hy, hy);
-  p.z_m = m.requireDouble("z_m", 0.0, body.height_m + kEnvelopeMarginM);
-  p.yaw_rad = m.getAngleDeg("yaw_deg", 0.0, -360.0, 360.0);
-  if (m.has("pitch_deg")) p.pitch_rad = deg2rad(requireOpen(m, "pitch_deg", -90.0, 90.0));
-  p.roll_rad = m.getAngleDeg("roll_deg", 0.0, -180.0, 180.0);
-  return p;
-}
-
-// range_min_m >= 0 and < range_max_m; returns {min, max}.
-std::pair<double, double> parseRanges(const Node& n, double max_hi_m) {
-  const double hi = requirePositive(n, "range_max_m", max_hi_m);
-  const double lo = n.requireDouble("range_min_m", 0.0);
-  if (!(lo < hi)) n.at("range_min_m").fail("must be < range_max_m (" + format::general(hi) + "), got " + format::general(lo));
-  return {lo, hi};
-}
-
-robot::PlatformParams parsePlatform(const Node& n) {
-  n.allowKeys({"mass_kg", "length_m", "width_m", "height_m", "track_m", "wheel_speed_max_mps",
-               "wheel_accel_max_mps2", "wheel_lag_tau_s", "slip_track_factor", "encoder_scale_error"});
-  robot::PlatformParams p;
-  p.mass_kg = requirePositive(n, "mass_kg");
-  p.body.length_m = requirePositive(n, "length_m", 20.0);
-  p.body.width_m = requirePositive(n, "width_m", 20.0);
-  p.body.height_m = requirePositive(n, "height_m", 20.0);
-  p.body.track_m = requirePositive(n, "track_m");
-  if (p.body.track_m > p.body.width_m)
-    n.at("track_m").fail("must be <= width_m (" + format::general(p.body.width_m) + "), got " +
-                         format::general(p.body.track_m));
-  p.wheel_speed_max_mps = requirePositive(n, "wheel_speed_max_mps", 50.0);
-  p.wheel_accel_max_mps2 = requirePositive(n, "wheel_accel_max_mps2");
-  p.wheel_lag_tau_s = n.requireDouble("wheel_lag_tau_s", 0.0, 60.0);
-  p.slip_track_factor = n.requireDouble("slip_track_factor", 1.0, 10.0);
-  p.encoder_scale_error = requireOpen(n, "encoder_scale_error", -0.5, 0.5);
-  return p;
-}
-
-ScannerSpec parseScanner(const Node& n, const BodySpec& body) {
-  n.allowKeys({"name", "mount", "beams", "fov_deg", "range_min_m", "range_max_m", "noise_std_m", "rate_hz"});
-  ScannerSpec s;
-  s.name = requireName(n);
-  s.mount = parseMount(n.at("mount"), body);
-  (void)n.at("beams");
-  s.beams = static_cast<int>(n.getInt("beams", 0, 2, 100000));
-  const Node fov = n.at("fov_deg");
-  const double fov_deg = fov.asDouble();
-  if (!(fov_deg > 0.0 && fov_deg <= 360.0)) fov.fail("must be in (0, 360], got " + format::general(fov_deg));
-  s.fov_rad = deg2rad(fov_deg);
-  std::tie(s.range_min_m, s.range_max_m) = parseRanges(n, 10000.0);
-  s.noise_std_m = requireNoise(n, "noise_std_m");
-  s.rate_hz = requireRate(n);
-  return s;
-}
-
-RangefinderSpec parseRangefinder(const Node& n, const BodySpec& body) {
-  n.allowKeys({"name", "mount", "range_min_m", "range_max_m", "noise_std_m", "rate_hz"});
-  RangefinderSpec s;
-  s.name = requireName(n);
-  s.mount = parseMount(n.at("mount"), body);
-  std::tie(s.range_min_m, s.range_max_m) = parseRanges(n, 1000.0);
-  s.noise_std_m = requireNoise(n, "noise_std_m");
-  s.rate_hz = requireRate(n);
-  return s;
-}
-
-RadarSpec parseRadar(const Node& n, const BodySpec& body) {
-  n.allowKeys({"name", "mount", "cone_half_angle_deg", "range_min_m", "range_max_m", "rate_hz"});
-  RadarSpec s;
-  s.name = requireName(n);
-  s.mount = parseMount(n.at("mount"), body);
-  s.cone_half_angle_rad = deg2rad(requireOpen(n, "cone_half_angle_deg", 0.0, 90.0));
-  std::tie(s.range_min_m, s.range_max_m) = parseRanges(n, 1000.0);
-  s.rate_hz = requireRate(n);
-  return s;
-}
-
-BumperSpec parseBumper(const Node& n, const BodySpec& body) {
-  n.allowKeys({"name", "side", "depth_m"});
-  BumperSpec s;
-  s.name = requireName(n);
-  (void)n.at("side");
-  s.front = n.getChoice("side", "front", {"front", "rear"}) == "front";
-  s.depth_m = requirePositive(n, "depth_m", 0.5 * body.length_m);
-  return s;
-}
-
-GpsSpec parseGps(const Node& n, const BodySpec& body) {
-  n.allowKeys({"name", "rate_hz", "noise_std_m", "noise_vertical_std_m", "antenna", "satellites", "hdop"});
-  GpsSpec s;
-  if (n.has("name")) s.name = requireName(n);
-  s.rate_hz = requireRate(n);
-  s.noise_std_m = requireNoise(n, "noise_std_m");
-  s.noise_vertical_std_m = requireNoise(n, "noise_vertical_std_m");
-  s.antenna = parseMount(n.at("antenna"), body);
-  (void)n.at("satellites");
-  s.satellites = static_cast<int>(n.getInt("satellites", 0, 4, 64));  // a 3D fix needs >= 4
-  s.hdop = requirePositive(n, "hdop", 100.0);
-  return s;
+void checkRobot(const Node& root, const RobotDescription& d) {
+  checkName(root);
+  const BodySpec& body = d.platform.body;
+  const Node pl = root.at("platform");
+  if (body.track_m > body.width_m)
+    pl.at("track_m").fail("must be <= width_m (" + format::general(body.width_m) + "), got " + format::general(body.track_m));
+  const Node s = root.at("sensors");
+  const SensorSuiteSpec& spec = d.sensors;
+  NameRegistry names;
+  const Node sc = s.at("scanner");
+  checkMount(sc.at("mount"), spec.scanner.mount, body);
+  checkRanges(sc, spec.scanner.range_min_m, spec.scanner.range_max_m);
+  names.add(sc, spec.scanner.name);
+  const Node rfs = s.at("rangefinders");
+  if (rfs.size() == 0) rfs.fail("at least one rangefinder is required");
+  for (std::size_t i = 0; i < rfs.size(); ++i) {
+    checkMount(rfs[i].at("mount"), spec.rangefinders[i].mount, body);
+    checkRanges(rfs[i], spec.rangefinders[i].range_min_m, spec.rangefinders[i].range_max_m);
+    names.add(rfs[i], spec.rangefinders[i].name);
+  }
+  const Node radars = s.at("radars");
+  for (std::size_t i = 0; i < radars.size(); ++i) {
+    checkMount(radars[i].at("mount"), spec.radars[i].mount, body);
+    checkRanges(radars[i], spec.radars[i].range_min_m, spec.radars[i].range_max_m);
+    names.add(radars[i], spec.radars[i].name);
+  }
+  const Node bumpers = s.at("bumpers");
+  for (std::size_t i = 0; i < bumpers.size(); ++i) {
+    if (spec.bumpers[i].depth_m > 0.5 * body.length_m)
+      bumpers[i].at("depth_m").fail("must be <= " + format::general(0.5 * body.length_m) + " (half the body length), got " +
+                                    format::general(spec.bumpers[i].depth_m));
+    names.add(bumpers[i], spec.bumpers[i].name);
+  }
+  checkMount(s.at("gps").at("antenna"), spec.gps.antenna, body);
+  names.add(s.at("gps"), spec.gps.name);
+  names.add(s.at("compass"), spec.compass.name);
+  names.add(s.at("inclinometer"), spec.inclinometer.name);
+  names.add(s.at("imu"), spec.imu.name);
+  names.add(s.at("odometry"), spec.odometry.name);
 }
 
 }  // namespace
 
 RobotDescription parseRobot(const Node& root) {
-  root.allowKeys({"name", "platform", "sensors"});
   RobotDescription d;
   d.source_file = root.file();
-  d.name = requireName(root);
-  d.platform = parsePlatform(root.at("platform"));
-  const BodySpec& body = d.platform.body;
-
-  const Node s = root.at("sensors");
-  s.allowKeys({"scanner", "rangefinders", "radars", "bumpers", "gps", "compass", "inclinometer", "imu", "odometry"});
-  SensorSuiteSpec& spec = d.sensors;
-  spec.body = body;  // the sensors' (and the controller's) view of the one body description
-  NameRegistry names;
-
-  const Node scanner = s.at("scanner");
-  spec.scanner = parseScanner(scanner, body);
-  names.add(scanner, spec.scanner.name);
-
-  const Node rfs = s.at("rangefinders");
-  rfs.expectSequence();
-  if (rfs.size() == 0) rfs.fail("at least one rangefinder is required");
-  for (std::size_t i = 0; i < rfs.size(); ++i) {
-    spec.rangefinders.push_back(parseRangefinder(rfs[i], body));
-    names.add(rfs[i], spec.rangefinders.back().name);
-  }
-
-  const Node radars = s.at("radars");
-  radars.expectSequence();
-  for (std::size_t i = 0; i < radars.size(); ++i) {
-    spec.radars.push_back(parseRadar(radars[i], body));
-    names.add(radars[i], spec.radars.back().name);
-  }
-
-  const Node bumpers = s.at("bumpers");
-  bumpers.expectSequence();
-  for (std::size_t i = 0; i < bumpers.size(); ++i) {
-    spec.bumpers.push_back(parseBumper(bumpers[i], body));
-    names.add(bumpers[i], spec.bumpers.back().name);
-  }
-
-  const Node gps = s.at("gps");
-  spec.gps = parseGps(gps, body);
-  names.add(gps, spec.gps.name);
-
-  const Node compass = s.at("compass");
-  compass.allowKeys({"name", "rate_hz", "noise_std_deg"});
-  if (compass.has("name")) spec.compass.name = requireName(compass);
-  spec.compass.rate_hz = requireRate(compass);
-  spec.compass.noise_std_rad = requireDeg(compass, "noise_std_deg", 0.0, 180.0);
-  names.add(compass, spec.compass.name);
-
-  const Node incl = s.at("inclinometer");
-  incl.allowKeys({"name", "rate_hz", "noise_std_deg"});
-  if (incl.has("name")) spec.inclinometer.name = requireName(incl);
-  spec.inclinometer.rate_hz = requireRate(incl);
-  spec.inclinometer.noise_std_rad = requireDeg(incl, "noise_std_deg", 0.0, 90.0);
-  names.add(incl, spec.inclinometer.name);
-
-  const Node imu = s.at("imu");
-  imu.allowKeys({"name", "rate_hz", "gyro_noise_std_degps", "gyro_bias_degps", "accel_noise_std_mps2"});
-  if (imu.has("name")) spec.imu.name = requireName(imu);
-  spec.imu.rate_hz = requireRate(imu);
-  spec.imu.gyro_noise_std_radps = requireDeg(imu, "gyro_noise_std_degps", 0.0, 1000.0);
-  spec.imu.gyro_bias_radps = requireDeg(imu, "gyro_bias_degps", -1000.0, 1000.0);
-  spec.imu.accel_noise_std_mps2 = requireNoise(imu, "accel_noise_std_mps2");
-  names.add(imu, spec.imu.name);
-
-  const Node odo = s.at("odometry");
-  odo.allowKeys({"name", "rate_hz"});
-  if (odo.has("name")) spec.odometry.name = requireName(odo);
-  spec.odometry.rate_hz = requireRate(odo);
-  names.add(odo, spec.odometry.name);
-
+  robotTable().read(root, d);
+  d.sensors.body = d.platform.body;  // the sensors' (and the controller's) view of the one body description
+  checkRobot(root, d);
   return d;
 }
 
@@ -251,6 +306,32 @@ RobotDescription loadRobot(const std::string& path) {
   RobotDescription d = parseRobot(Node::loadFile(path));
   d.source_file = path;
   return d;
+}
+
+std::string toYaml(const RobotDescription& d, bool docs) {
+  const std::vector<std::string> header = {
+      "Robot file: platform and sensor suite (docs/parameters.md lists every key with its unit and range).",
+      "Frames: body B has x forward, y left, z up, origin on the ground under the body centre."};
+  return robotTable().toYaml(d, docs ? header : std::vector<std::string>{}, docs);
+}
+
+std::string robotMarkdown() {
+  std::string md;
+  const auto part = [&md](const std::string& title, const std::string& table) { md += "### " + title + "\n\n" + table + "\n"; };
+  const RobotDescription robot;  // a named default: GCC warns on the temporary's strings
+  part("Robot file (top level)", robotTable().markdown(robot));
+  part("`platform`", platformTable().markdown(robot::PlatformParams{}));
+  part("`mount` (every sensor's `mount`, the GPS `antenna`)", mountTable().markdown(MountPose{}));
+  part("`sensors.scanner`", scannerTable().markdown(ScannerSpec{}));
+  part("`sensors.rangefinders[]`", rangefinderTable().markdown(RangefinderSpec{}));
+  part("`sensors.radars[]`", radarTable().markdown(RadarSpec{}));
+  part("`sensors.bumpers[]`", bumperTable().markdown(BumperSpec{}));
+  part("`sensors.gps`", gpsTable().markdown(GpsSpec{}));
+  part("`sensors.compass`", compassTable().markdown(CompassSpec{}));
+  part("`sensors.inclinometer`", inclinometerTable().markdown(InclinometerSpec{}));
+  part("`sensors.imu`", imuTable().markdown(ImuSpec{}));
+  part("`sensors.odometry`", odometryTable().markdown(OdometrySpec{}));
+  return md;
 }
 
 }  // namespace ibis::sensors

@@ -6,11 +6,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "ibis/core/format.h"
 #include "ibis/core/sensor_registry.h"
 #include "ibis/faults/fault_spec.h"
+#include "ibis/io/field_table.h"
 #include "ibis/io/yaml.h"
 #include "ibis/world/contact.h"
 
@@ -108,6 +110,138 @@ std::string templateName(const io::Node& t) {
 }
 
 
+/// The factors of a sweep as they are read: the context (base experiment, sensors by name and
+/// kind, the file) and the levels of each factor (absent factors keep these defaults).
+struct Factors {
+  const experiment::ExperimentSpec* base{nullptr};
+  const std::map<std::string, std::string>* kind_of{nullptr};
+  std::string path;
+  std::vector<std::vector<std::string>> sets{{}};
+  std::vector<io::Node> templates;
+  std::vector<std::string> template_names;
+  std::vector<double> onsets{1.0};
+  std::vector<std::uint64_t> seeds{1};
+  std::optional<io::Node> worlds;
+  bool include_nominal{true};  // accepted for older files; failed_sensors.include_nominal decides
+};
+
+void readTemplates(const io::Node& ft, Factors& f) {
+  ft.expectSequence();
+  if (ft.size() == 0) ft.fail("the fault templates expand to nothing");
+  for (std::size_t i = 0; i < ft.size(); ++i) {
+    ft[i].expectMap();
+    if (ft[i].has("sensor") || ft[i].has("onset_s"))
+      ft[i].fail("a fault template names no sensor and no onset_s: they come from failed_sensors and onset_s");
+    f.templates.push_back(ft[i]);
+    f.template_names.push_back(templateName(ft[i]));
+  }
+}
+
+void readOnsets(const io::Node& on, Factors& f) {
+  on.expectSequence();
+  f.onsets.clear();
+  for (std::size_t i = 0; i < on.size(); ++i) {
+    const double t = on[i].asDouble();
+    if (t < 0.0 || t > f.base->t_max_s) on[i].fail("onset must be in [0, t_max_s]");
+    f.onsets.push_back(t);
+  }
+  if (f.onsets.empty()) on.fail("the onset times expand to nothing");
+}
+
+/// The sweep's factors: one row each (the loader, the allowed keys and docs/parameters.md).
+const io::FieldTable<Factors>& factorTable() {
+  using F = Factors;
+  const auto none = [](const F&) { return false; };  // never written back
+  static const io::FieldTable<F> t({
+      io::custom<F>("failed_sensors", [](const io::Node& n, F& f) { f.sets = expandFailureSets(n, *f.kind_of); }, nullptr, none, "",
+                    "the failure sets: exactly one of each_of, subsets_of, k_subsets_of {sensors, k}, sets; include_nominal (default true)"),
+      io::boolean<F>(IBIS_FIELD(F, include_nominal), "ignored (older files); failed_sensors.include_nominal decides"),
+      io::custom<F>("faults", readTemplates, nullptr, none, "",
+                    "fault templates without sensor and onset_s (default [{type: comm_error}]); per-kind overrides as {kind: {...}}"),
+      io::custom<F>("onset_s", readOnsets, nullptr, none, "s", "fault onset times, each in [0, t_max_s] (default [1])"),
+      io::custom<F>("seeds", [](const io::Node& n, F& f) { f.seeds = expandSeeds(n); }, nullptr, none, "",
+                    "a list of seeds >= 0 or {from, to} (at most a million; default [1])"),
+      io::custom<F>("worlds", [](const io::Node& n, F& f) { f.worlds = n; }, nullptr, none, "",
+                    "world files to run the base experiment in (default: its own world)"),
+  });
+  return t;
+}
+
+/// The base experiment moved to each world of the `worlds` factor (start and goal must stay free).
+void readWorlds(const io::Node& ws, const experiment::ExperimentSpec& base, SweepSpec& spec) {
+  ws.expectSequence();
+  if (ws.size() == 0) ws.fail("the worlds expand to nothing");
+  spec.bases.clear();
+  spec.world_names.clear();
+  for (std::size_t i = 0; i < ws.size(); ++i) {
+    const std::string wf = ws[i].resolvePath(ws[i].asString());
+    if (!std::filesystem::is_regular_file(wf)) ws[i].fail("file not found: " + wf);
+    experiment::ExperimentSpec b = base;
+    b.world_file = wf;
+    b.world = world::loadWorld(wf);
+    if (!b.world.bounds.contains(b.start.position()) ||
+        world::ContactChecker(b.world).inContact(b.start, b.robot.platform.footprint()))
+      ws[i].fail("the base experiment's start is not free in this world (the robot's footprint overlaps an obstacle)");
+    if (!b.world.bounds.contains(b.goal_m) || world::pointInsideObstacle(b.world, b.goal_m))
+      ws[i].fail("the base experiment's goal is not free in this world");
+    spec.world_names.push_back(b.world.name);
+    spec.bases.push_back(std::move(b));
+  }
+}
+
+/// The fault list of one failure set under one template at one onset, parsed like an experiment's.
+std::vector<faults::FaultSpec> schedule(const Factors& f, const std::vector<std::string>& set, const io::Node& t,
+                                        double onset) {
+  YAML::Node list(YAML::NodeType::Sequence);
+  for (const auto& sensor : set) {
+    const std::string& kind = f.kind_of->at(sensor);  // expandFailureSets accepts known names only
+    YAML::Node item(YAML::NodeType::Map);
+    const YAML::Node chosen = t.has(kind) ? t.at(kind).raw() : t.raw();
+    for (auto it = chosen.begin(); it != chosen.end(); ++it) {
+      const std::string key = it->first.as<std::string>();
+      if (!sensorKindFromString(key)) item[key] = YAML::Clone(it->second);
+    }
+    item["sensor"] = sensor;
+    item["onset_s"] = onset;
+    list.push_back(item);
+  }
+  const io::Node n(list, std::make_shared<const std::string>(f.path), t.keyPath());
+  try {
+    return faults::parseFaults(n, f.base->robot.sensors);
+  } catch (const ConfigError& e) {
+    // The synthesized list has no lines of its own: report at the template.
+    throw ConfigError(t.where(), e.message() + " (failed sensors " + failureSetName(set) +
+                                     "; give a per-kind template, e.g. {type: comm_error, radar: {type: off}})");
+  }
+}
+
+/// Expands in a fixed order: world, failure set, fault template, onset, seed. Every distinct
+/// (set, template, onset) schedule is parsed once, so bad input stops before any episode.
+void expandEpisodes(const Factors& f, SweepSpec& spec) {
+  std::map<std::tuple<std::size_t, std::size_t, std::size_t>, std::vector<faults::FaultSpec>> schedules;
+  for (std::size_t si = 0; si < f.sets.size(); ++si)
+    for (std::size_t ti = 0; ti < f.templates.size(); ++ti)
+      for (std::size_t oi = 0; oi < f.onsets.size(); ++oi)
+        schedules[{si, ti, oi}] = schedule(f, f.sets[si], f.templates[ti], f.onsets[oi]);
+  std::size_t index = 0;
+  for (std::size_t wi = 0; wi < spec.bases.size(); ++wi)
+    for (std::size_t si = 0; si < f.sets.size(); ++si)
+      for (std::size_t ti = 0; ti < f.templates.size(); ++ti)
+        for (std::size_t oi = 0; oi < f.onsets.size(); ++oi)
+          for (const std::uint64_t seed : f.seeds) {
+            Episode e;
+            e.index = index++;
+            e.base = wi;
+            e.failed_sensors = f.sets[si];
+            e.fault_template = ti;
+            e.onset_s = f.onsets[oi];
+            e.run.name = "episode" + std::to_string(e.index);
+            e.run.seed = seed;
+            e.run.faults = schedules.at({si, ti, oi});
+            spec.episodes.push_back(std::move(e));
+          }
+}
+
 }  // namespace
 
 SweepSpec loadSweep(const std::string& path) {
@@ -121,122 +255,30 @@ SweepSpec loadSweep(const std::string& path) {
   if (!std::filesystem::is_regular_file(exp_file)) exp_node.fail("file not found: " + exp_file);
   const experiment::ExperimentSpec base = experiment::loadExperiment(exp_file);
 
-  const io::Node factors = root.at("factors");
-  factors.allowKeys({"failed_sensors", "include_nominal", "faults", "onset_s", "seeds", "worlds"});
-
   // Every sensor of the robot by name, with its kind (for per-kind fault templates such as
   // {type: comm_error, radar: {type: off}}).
   const SensorRegistry registry(base.robot.sensors);
   std::map<std::string, std::string> kind_of;
   for (const SensorInfo& s : registry.all()) kind_of[s.name] = toString(s.id.kind);
 
-  std::vector<std::vector<std::string>> sets{{}};
-  if (const auto f = factors.find("failed_sensors")) sets = expandFailureSets(*f, kind_of);
-
-  std::vector<io::Node> templates;
-  if (const auto ft = factors.find("faults")) {
-    ft->expectSequence();
-    if (ft->size() == 0) ft->fail("the fault templates expand to nothing");
-    for (std::size_t i = 0; i < ft->size(); ++i) {
-      (*ft)[i].expectMap();
-      if ((*ft)[i].has("sensor") || (*ft)[i].has("onset_s"))
-        (*ft)[i].fail("a fault template names no sensor and no onset_s: they come from failed_sensors and onset_s");
-      templates.push_back((*ft)[i]);
-      spec.fault_template_names.push_back(templateName((*ft)[i]));
-    }
-  } else {
-    templates.push_back(io::Node::loadString("{type: comm_error}", path));
-    spec.fault_template_names.push_back("comm_error");
+  Factors f;
+  f.base = &base, f.kind_of = &kind_of, f.path = path;
+  const io::Node factors = root.at("factors");
+  factorTable().read(factors, f);
+  if (f.templates.empty()) {
+    f.templates.push_back(io::Node::loadString("{type: comm_error}", path));
+    f.template_names.push_back("comm_error");
   }
-
-  std::vector<double> onsets{1.0};
-  if (const auto on = factors.find("onset_s")) {
-    on->expectSequence();
-    onsets.clear();
-    for (std::size_t i = 0; i < on->size(); ++i) {
-      const double t = (*on)[i].asDouble();
-      if (t < 0.0 || t > base.t_max_s) (*on)[i].fail("onset must be in [0, t_max_s]");
-      onsets.push_back(t);
-    }
-    if (onsets.empty()) on->fail("the onset times expand to nothing");
-  }
-  std::vector<std::uint64_t> seeds{1};
-  if (const auto sd = factors.find("seeds")) seeds = expandSeeds(*sd);
-
+  spec.fault_template_names = f.template_names;
   spec.bases.push_back(base);
   spec.world_names.push_back(base.world.name);
-  if (const auto ws = factors.find("worlds")) {
-    ws->expectSequence();
-    if (ws->size() == 0) ws->fail("the worlds expand to nothing");
-    spec.bases.clear();
-    spec.world_names.clear();
-    for (std::size_t i = 0; i < ws->size(); ++i) {
-      const std::string wf = (*ws)[i].resolvePath((*ws)[i].asString());
-      if (!std::filesystem::is_regular_file(wf)) (*ws)[i].fail("file not found: " + wf);
-      experiment::ExperimentSpec b = base;
-      b.world_file = wf;
-      b.world = world::loadWorld(wf);
-      if (!b.world.bounds.contains(b.start.position()) ||
-          world::ContactChecker(b.world).inContact(b.start, b.robot.platform.footprint()))
-        (*ws)[i].fail("the base experiment's start is not free in this world (the robot's footprint overlaps an obstacle)");
-      if (!b.world.bounds.contains(b.goal_m) || world::pointInsideObstacle(b.world, b.goal_m))
-        (*ws)[i].fail("the base experiment's goal is not free in this world");
-      spec.world_names.push_back(b.world.name);
-      spec.bases.push_back(std::move(b));
-    }
-  }
-
-  // Expand in a fixed order: world, failure set, fault template, onset, seed. Every distinct
-  // (set, template, onset) schedule is parsed once here, so bad input stops before any episode.
-  std::map<std::tuple<std::size_t, std::size_t, std::size_t>, std::vector<faults::FaultSpec>> schedules;
-  for (std::size_t si = 0; si < sets.size(); ++si) {
-    for (std::size_t ti = 0; ti < templates.size(); ++ti) {
-      for (std::size_t oi = 0; oi < onsets.size(); ++oi) {
-        YAML::Node list(YAML::NodeType::Sequence);
-        for (const auto& sensor : sets[si]) {
-          const io::Node& t = templates[ti];
-          const std::string& kind = kind_of.at(sensor);  // expandFailureSets accepts known names only
-          YAML::Node f(YAML::NodeType::Map);
-          const YAML::Node chosen = t.has(kind) ? t.at(kind).raw() : t.raw();
-          for (auto it = chosen.begin(); it != chosen.end(); ++it) {
-            const std::string key = it->first.as<std::string>();
-            if (!sensorKindFromString(key)) f[key] = YAML::Clone(it->second);
-          }
-          f["sensor"] = sensor;
-          f["onset_s"] = onsets[oi];
-          list.push_back(f);
-        }
-        const io::Node n(list, std::make_shared<const std::string>(path), templates[ti].keyPath());
-        try {
-          schedules[{si, ti, oi}] = faults::parseFaults(n, base.robot.sensors);
-        } catch (const ConfigError& e) {
-          // The synthesized list has no lines of its own: report at the template.
-          throw ConfigError(templates[ti].where(), e.message() + " (failed sensors " + failureSetName(sets[si]) +
-                                                       "; give a per-kind template, e.g. {type: comm_error, radar: {type: off}})");
-        }
-      }
-    }
-  }
-  std::size_t index = 0;
-  for (std::size_t wi = 0; wi < spec.bases.size(); ++wi)
-    for (std::size_t si = 0; si < sets.size(); ++si)
-      for (std::size_t ti = 0; ti < templates.size(); ++ti)
-        for (std::size_t oi = 0; oi < onsets.size(); ++oi)
-          for (const std::uint64_t seed : seeds) {
-            Episode e;
-            e.index = index++;
-            e.base = wi;
-            e.failed_sensors = sets[si];
-            e.fault_template = ti;
-            e.onset_s = onsets[oi];
-            e.run.name = "episode" + std::to_string(e.index);
-            e.run.seed = seed;
-            e.run.faults = schedules.at({si, ti, oi});
-            spec.episodes.push_back(std::move(e));
-          }
+  if (f.worlds) readWorlds(*f.worlds, base, spec);
+  expandEpisodes(f, spec);
   if (spec.episodes.empty()) factors.fail("the factors expand to no episode");
   return spec;
 }
+
+std::string sweepFactorsMarkdown() { return factorTable().markdown(Factors{}); }
 
 std::string failureSetName(const std::vector<std::string>& set) {
   if (set.empty()) return "none";

@@ -21,26 +21,28 @@
 //         # a floating box: z_min_m is required and must be > 0 (stored as a Box with z_min_m > 0)
 //   Sizes, radius, height and depth must be > 0. yaw_deg defaults to 0. name defaults to
 //   "<type><index>" (index in the obstacles list) and must be unique.
+// The keys, units and ranges are the field tables below (docs/parameters.md is written from them);
+// what a row cannot say (bounds order, start and goal clear, the world's size) is checked after.
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <sstream>
 
 #include "geom2d.h"
-#include "ibis/io/yaml.h"
-#include "world_limits.h"
 #include "ibis/core/format.h"
+#include "ibis/io/field_table.h"
+#include "ibis/io/yaml.h"
 #include "ibis/world/world.h"
 
 namespace ibis::world {
 namespace {
 
+using io::Range;
 constexpr double kStartMarginM = 0.43;  // half the IBIS body width (0.85 m), rounded up
-
-double requirePositive(const io::Node& n, const std::string& key) {
-  (void)n.at(key);  // required
-  return n.getPositive(key, 0.0);
-}
+const Range kCoord = Range::closed(-WorldLimits::kMaxCoordinate_m, WorldLimits::kMaxCoordinate_m);
+const Range kSide = Range::above(0, WorldLimits::kMaxSide_m);
+const Range kHeight = Range::closed(0, WorldLimits::kMaxSide_m);
+const Range kYaw = Range::closed(-360, 360);
 
 /// The ground obstacle or hole that contains p (within margin), or nullptr when none.
 const std::string* obstacleAt(const World& w, const Vec2& p, double margin) {
@@ -60,124 +62,188 @@ const std::string* obstacleAt(const World& w, const Vec2& p, double margin) {
   return nullptr;
 }
 
+void noParse(const io::Node&, World&) {}
+template <class O>
+void noType(const io::Node&, O&) {}
+
+/// The rows every obstacle has: type, name and the centre.
+template <class O>
+std::vector<io::Field<O>> placeRows(const char* type) {
+  return {io::custom<O>("type", noType<O>, [](YAML::Emitter&, const O&) {}, [](const O&) { return false; }, "",
+                        std::string("the obstacle type: ") + type).req(),
+          io::text<O>(IBIS_FIELD(O, name), "unique obstacle name (default: <type><index>)"),
+          io::real<O>("x_m", IBIS_MEMBER(O, centre_m.x()), "m", kCoord, "centre, x in the world frame").req(),
+          io::real<O>("y_m", IBIS_MEMBER(O, centre_m.y()), "m", kCoord, "centre, y in the world frame").req()};
+}
+
+template <class O>
+std::vector<io::Field<O>> rectRows(const char* type) {
+  std::vector<io::Field<O>> r = placeRows<O>(type);
+  r.push_back(io::real<O>("length_m", IBIS_MEMBER(O, size_m.x()), "m", kSide, "extent along its own x").req());
+  r.push_back(io::real<O>("width_m", IBIS_MEMBER(O, size_m.y()), "m", kSide, "extent along its own y").req());
+  r.push_back(io::angle<O>("yaw_deg", IBIS_MEMBER(O, yaw_rad), kYaw, "orientation of its x axis"));
+  return r;
+}
+
+/// One table per obstacle type (an overhang is a Box with z_min_m > 0).
+const io::FieldTable<Box>& boxTable(bool overhang) {
+  const auto make = [](bool floating) {
+    std::vector<io::Field<Box>> r = rectRows<Box>(floating ? "overhang" : "box");
+    r.push_back(io::real<Box>(IBIS_FIELD(Box, height_m), "m", kSide, "vertical extent above z_min_m").req());
+    io::Field<Box> z = io::real<Box>(IBIS_FIELD(Box, z_min_m), "m", kHeight,
+                                     floating ? "height of the bottom face (must be > 0: it floats)" : "height of the bottom face (0: on the ground)");
+    z.required = floating;
+    r.push_back(std::move(z));
+    return r;
+  };
+  static const io::FieldTable<Box> box(make(false)), over(make(true));
+  return overhang ? over : box;
+}
+
+const io::FieldTable<Cylinder>& cylinderTable() {
+  static const io::FieldTable<Cylinder> t([] {
+    std::vector<io::Field<Cylinder>> r = placeRows<Cylinder>("cylinder");
+    r.push_back(io::real<Cylinder>(IBIS_FIELD(Cylinder, radius_m), "m", kSide, "radius").req());
+    r.push_back(io::real<Cylinder>(IBIS_FIELD(Cylinder, height_m), "m", kSide, "vertical extent above z_min_m").req());
+    r.push_back(io::real<Cylinder>(IBIS_FIELD(Cylinder, z_min_m), "m", kHeight, "height of the bottom face (0: on the ground)"));
+    return r;
+  }());
+  return t;
+}
+
+const io::FieldTable<Hole>& holeTable() {
+  static const io::FieldTable<Hole> t([] {
+    std::vector<io::Field<Hole>> r = rectRows<Hole>("hole");
+    r.push_back(io::real<Hole>(IBIS_FIELD(Hole, depth_m), "m", kSide, "depth of the pit below the ground").req());
+    return r;
+  }());
+  return t;
+}
+
+/// The obstacle must not lie far outside the bounds (the grids cover the bounds plus a margin).
+void checkPlace(const io::Node& n, const Vec2& c, const Bounds& b) {
+  const double margin = WorldLimits::kMaxSide_m;
+  if (!(c.x() >= b.x_min_m - margin && c.x() <= b.x_max_m + margin && c.y() >= b.y_min_m - margin &&
+        c.y() <= b.y_max_m + margin))
+    n.fail("the obstacle lies more than " + format::general(margin) + " m outside the world bounds");
+}
+
+template <class O>
+O readOne(const io::Node& o, const io::FieldTable<O>& table, const std::string& type, std::size_t index) {
+  O x;
+  x.name = type + std::to_string(index);
+  table.read(o, x);
+  return x;
+}
+
 void readObstacle(const io::Node& o, std::size_t index, World& w, std::map<std::string, std::string>& names) {
   o.expectMap();
   const std::string type = o.at("type").asString();
-  if (type == "box") {
-    o.allowKeys({"type", "name", "x_m", "y_m", "length_m", "width_m", "yaw_deg", "height_m", "z_min_m"});
+  std::string name;
+  Vec2 centre;
+  if (type == "box" || type == "overhang") {
+    const Box b = readOne(o, boxTable(type == "overhang"), type, index);
+    if (type == "overhang" && !(b.z_min_m > 0.0))
+      o.at("z_min_m").fail("an overhang must float: z_min_m must be > 0, got " + format::general(b.z_min_m) +
+                           " (use type: box for an obstacle standing on the ground)");
+    w.boxes.push_back(b);
+    name = b.name, centre = b.centre_m;
   } else if (type == "cylinder") {
-    o.allowKeys({"type", "name", "x_m", "y_m", "radius_m", "height_m", "z_min_m"});
+    w.cylinders.push_back(readOne(o, cylinderTable(), type, index));
+    name = w.cylinders.back().name, centre = w.cylinders.back().centre_m;
   } else if (type == "hole") {
-    o.allowKeys({"type", "name", "x_m", "y_m", "length_m", "width_m", "yaw_deg", "depth_m"});
-  } else if (type == "overhang") {
-    o.allowKeys({"type", "name", "x_m", "y_m", "length_m", "width_m", "yaw_deg", "z_min_m", "height_m"});
+    w.holes.push_back(readOne(o, holeTable(), type, index));
+    name = w.holes.back().name, centre = w.holes.back().centre_m;
   } else {
     o.at("type").fail("unknown obstacle type '" + type + "'; known types: box, cylinder, hole, overhang");
   }
-
-  const std::string name = o.getString("name", type + std::to_string(index));
   if (name.empty()) o.at("name").fail("must not be empty");
   const io::Node name_node = o.has("name") ? o.at("name") : o;
   const auto [it, fresh] = names.emplace(name, name_node.where().str());
   if (!fresh) name_node.fail("duplicate obstacle name '" + name + "' (first used at " + it->second + ")");
+  checkPlace(o, centre, w.bounds);
+}
 
-  const Vec2 centre(o.requireDouble("x_m"), o.requireDouble("y_m"));
-  if (type == "cylinder") {
-    Cylinder c;
-    c.name = name;
-    c.centre_m = centre;
-    c.radius_m = requirePositive(o, "radius_m");
-    c.height_m = requirePositive(o, "height_m");
-    c.z_min_m = o.getDouble("z_min_m", 0.0, 0.0);
-    w.cylinders.push_back(c);
-    return;
-  }
-  const Vec2 size(requirePositive(o, "length_m"), requirePositive(o, "width_m"));
-  const double yaw = o.getAngleDeg("yaw_deg", 0.0);
-  if (type == "hole") {
-    Hole h;
-    h.name = name;
-    h.centre_m = centre;
-    h.size_m = size;
-    h.yaw_rad = yaw;
-    h.depth_m = requirePositive(o, "depth_m");
-    w.holes.push_back(h);
-    return;
-  }
-  Box b;
-  b.name = name;
-  b.centre_m = centre;
-  b.size_m = size;
-  b.yaw_rad = yaw;
-  b.height_m = requirePositive(o, "height_m");
-  if (type == "overhang") {
-    b.z_min_m = o.requireDouble("z_min_m");
-    if (!(b.z_min_m > 0.0))
-      o.at("z_min_m").fail("an overhang must float: z_min_m must be > 0, got " + format::general(b.z_min_m) +
-                           " (use type: box for an obstacle standing on the ground)");
-  } else {
-    b.z_min_m = o.getDouble("z_min_m", 0.0, 0.0);
-  }
-  w.boxes.push_back(b);
+void readObstacles(const io::Node& obs, World& w) {
+  if (obs.isNull()) return;
+  obs.expectSequence();
+  std::map<std::string, std::string> names;
+  for (std::size_t i = 0; i < obs.size(); ++i) readObstacle(obs[i], i, w, names);
+}
+
+/// The world file's top level. Obstacles are read last (after the bounds they are checked against).
+const io::FieldTable<World>& worldTable() {
+  using W = World;
+  const Range height = Range::closed(WorldLimits::kMinOriginHeight_m, WorldLimits::kMaxOriginHeight_m);
+  static const io::FieldTable<W> t({
+      io::text<W>(IBIS_FIELD(W, name), "the world's name").req(),
+      io::section<W>("bounds", "the rectangle the robot may use (x_min_m < x_max_m, y_min_m < y_max_m; sides <= 2000 m)").req(),
+      io::real<W>(IBIS_FIELD(W, bounds.x_min_m), "m", kCoord, "").req(),
+      io::real<W>(IBIS_FIELD(W, bounds.x_max_m), "m", kCoord, "").req(),
+      io::real<W>(IBIS_FIELD(W, bounds.y_min_m), "m", kCoord, "").req(),
+      io::real<W>(IBIS_FIELD(W, bounds.y_max_m), "m", kCoord, "").req(),
+      io::real<W>(IBIS_FIELD(W, ground_z_m), "m", Range::closed(-WorldLimits::kMaxGroundZ_m, WorldLimits::kMaxGroundZ_m), "height of the ground plane in W"),
+      io::section<W>("origin", "WGS-84 position of (0, 0, ground)").req(),
+      io::real<W>(IBIS_FIELD(W, origin.latitude_deg), "deg", Range::closed(-90, 90), "latitude").req(),
+      io::real<W>(IBIS_FIELD(W, origin.longitude_deg), "deg", Range::closed(-180, 180), "longitude").req(),
+      io::real<W>(IBIS_FIELD(W, origin.height_m), "m", height, "ellipsoidal height").req(),
+      io::section<W>("start", "the default start pose: inside the bounds, 0.43 m clear of ground obstacles").req(),
+      io::real<W>(IBIS_FIELD(W, start.x_m), "m", kCoord, "").req(),
+      io::real<W>(IBIS_FIELD(W, start.y_m), "m", kCoord, "").req(),
+      io::angle<W>("start.yaw_deg", IBIS_MEMBER(W, start.yaw_rad), kYaw, "heading, positive left of x"),
+      io::section<W>("goal", "the default goal: inside the bounds, not inside an obstacle").req(),
+      io::real<W>("goal.x_m", IBIS_MEMBER(W, goal_m.x()), "m", kCoord, "").req(),
+      io::real<W>("goal.y_m", IBIS_MEMBER(W, goal_m.y()), "m", kCoord, "").req(),
+      io::custom<W>("obstacles", noParse, nullptr, [](const W&) { return false; }, "",
+                    "list of boxes, cylinders, holes and overhangs (the tables below)"),
+  });
+  return t;
+}
+
+void atMost(const io::Node& n, const char* what, double v, double limit) {
+  if (!(std::fabs(v) <= limit))
+    n.fail(std::string(what) + " " + format::general(v) + " m is beyond the limit of " + format::general(limit) + " m");
+}
+
+void checkWorld(const io::Node& root, const World& w) {
+  const io::Node bn = root.at("bounds"), sn = root.at("start"), gn = root.at("goal");
+  const Bounds& b = w.bounds;
+  if (!(b.x_max_m > b.x_min_m))
+    bn.at("x_max_m").fail("must be > x_min_m (" + format::general(b.x_min_m) + "), got " + format::general(b.x_max_m));
+  if (!(b.y_max_m > b.y_min_m))
+    bn.at("y_max_m").fail("must be > y_min_m (" + format::general(b.y_min_m) + "), got " + format::general(b.y_max_m));
+  atMost(bn.at("x_max_m"), "a world width (x_max_m - x_min_m) of", b.x_max_m - b.x_min_m, WorldLimits::kMaxSide_m);
+  atMost(bn.at("y_max_m"), "a world depth (y_max_m - y_min_m) of", b.y_max_m - b.y_min_m, WorldLimits::kMaxSide_m);
+  const Vec2 start = w.start.position();
+  const auto xy = [](const Vec2& p) { return "(" + format::general(p.x()) + ", " + format::general(p.y()) + ")"; };
+  if (!b.contains(start)) sn.fail("start " + xy(start) + " is outside the bounds");
+  if (!b.contains(w.goal_m)) gn.fail("goal " + xy(w.goal_m) + " is outside the bounds");
+  if (const std::string* o = obstacleAt(w, start, kStartMarginM))
+    sn.fail("start " + xy(start) + " is inside or within " + format::general(kStartMarginM) + " m of obstacle '" + *o + "'");
+  if (const std::string* o = obstacleAt(w, w.goal_m, 0.0)) gn.fail("goal " + xy(w.goal_m) + " is inside obstacle '" + *o + "'");
 }
 
 }  // namespace
 
 World loadWorld(const std::string& path) {
   const io::Node root = io::Node::loadFile(path);
-  root.allowKeys({"name", "bounds", "ground_z_m", "origin", "start", "goal", "obstacles"});
   World w;
   w.source_file = path;
-  w.name = root.at("name").asString();
+  worldTable().read(root, w);
   if (w.name.empty()) root.at("name").fail("must not be empty");
-
-  const io::Node bn = root.at("bounds");
-  bn.allowKeys({"x_min_m", "x_max_m", "y_min_m", "y_max_m"});
-  w.bounds.x_min_m = bn.requireDouble("x_min_m");
-  w.bounds.x_max_m = bn.requireDouble("x_max_m");
-  w.bounds.y_min_m = bn.requireDouble("y_min_m");
-  w.bounds.y_max_m = bn.requireDouble("y_max_m");
-  if (!(w.bounds.x_max_m > w.bounds.x_min_m))
-    bn.at("x_max_m").fail("must be > x_min_m (" + format::general(w.bounds.x_min_m) + "), got " + format::general(w.bounds.x_max_m));
-  if (!(w.bounds.y_max_m > w.bounds.y_min_m))
-    bn.at("y_max_m").fail("must be > y_min_m (" + format::general(w.bounds.y_min_m) + "), got " + format::general(w.bounds.y_max_m));
-
-  w.ground_z_m = root.getDouble("ground_z_m", 0.0);
-
-  const io::Node on = root.at("origin");
-  on.allowKeys({"latitude_deg", "longitude_deg", "height_m"});
-  w.origin.latitude_deg = on.requireDouble("latitude_deg", -90.0, 90.0);
-  w.origin.longitude_deg = on.requireDouble("longitude_deg", -180.0, 180.0);
-  w.origin.height_m = on.requireDouble("height_m");
-
-  const io::Node sn = root.at("start");
-  sn.allowKeys({"x_m", "y_m", "yaw_deg"});
-  w.start.x_m = sn.requireDouble("x_m");
-  w.start.y_m = sn.requireDouble("y_m");
-  w.start.yaw_rad = wrapAngle(sn.getAngleDeg("yaw_deg", 0.0));
-
-  const io::Node gn = root.at("goal");
-  gn.allowKeys({"x_m", "y_m"});
-  w.goal_m = Vec2(gn.requireDouble("x_m"), gn.requireDouble("y_m"));
-
-  if (const auto obs = root.find("obstacles"); obs && !obs->isNull()) {
-    obs->expectSequence();
-    std::map<std::string, std::string> names;
-    for (std::size_t i = 0; i < obs->size(); ++i) readObstacle((*obs)[i], i, w, names);
-  }
-
-  const Vec2 start = w.start.position();
-  if (!w.bounds.contains(start))
-    sn.fail("start (" + format::general(start.x()) + ", " + format::general(start.y()) + ") is outside the bounds");
-  if (!w.bounds.contains(w.goal_m))
-    gn.fail("goal (" + format::general(w.goal_m.x()) + ", " + format::general(w.goal_m.y()) + ") is outside the bounds");
-  if (const std::string* o = obstacleAt(w, start, kStartMarginM))
-    sn.fail("start (" + format::general(start.x()) + ", " + format::general(start.y()) + ") is inside or within " + format::general(kStartMarginM) +
-            " m of obstacle '" + *o + "'");
-  if (const std::string* o = obstacleAt(w, w.goal_m, 0.0))
-    gn.fail("goal (" + format::general(w.goal_m.x()) + ", " + format::general(w.goal_m.y()) + ") is inside obstacle '" + *o + "'");
-  detail::checkWorldLimits(root, w);
+  w.start.yaw_rad = wrapAngle(w.start.yaw_rad);
+  if (const auto obs = root.find("obstacles")) readObstacles(*obs, w);
+  checkWorld(root, w);
   return w;
+}
+
+std::string worldMarkdown() {
+  std::string md = "### World file (top level)\n\n" + worldTable().markdown(World{}) + "\n";
+  md += "### `obstacles[]`, `type: box`\n\n" + boxTable(false).markdown(Box{}) + "\n";
+  md += "### `obstacles[]`, `type: overhang`\n\n" + boxTable(true).markdown(Box{}) + "\n";
+  md += "### `obstacles[]`, `type: cylinder`\n\n" + cylinderTable().markdown(Cylinder{}) + "\n";
+  md += "### `obstacles[]`, `type: hole`\n\n" + holeTable().markdown(Hole{}) + "\n";
+  return md;
 }
 
 bool pointInsideObstacle(const World& world, const Vec2& p_W, double margin_m) {

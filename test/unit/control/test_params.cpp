@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
 #include "ibis/control/params.h"
+#include "ibis/control/params_table.h"
+#include "ibis/io/files.h"
 #include "ibis/io/yaml.h"
+
+#include <cmath>
 
 using namespace ibis;
 using namespace ibis::control;
@@ -95,7 +99,7 @@ TEST(ControllerParamsTest, ErrorsNameFileLineAndKey) {
   EXPECT_NE(errorOf("vfh: {mu1: 3}").find("mu1 > mu2 + mu3"), std::string::npos);
   EXPECT_NE(errorOf("vfh: {threshold_low: 3}").find("threshold_high must be >= threshold_low"), std::string::npos);
   EXPECT_NE(errorOf("vfh: {sector_width_deg: 7}").find("whole multiple"), std::string::npos);
-  EXPECT_NE(errorOf("semiautonomy_speed_max_mps: -1").find("semiautonomy_speed_max_mps: must be > 0"),
+  EXPECT_NE(errorOf("semiautonomy_speed_max_mps: -1").find("semiautonomy_speed_max_mps: must be in (0, 10], got -1"),
             std::string::npos);
   EXPECT_NE(errorOf("speed: {avoid_speed_share: 1.5}").find("speed.avoid_speed_share"), std::string::npos);
   EXPECT_NE(errorOf("speed: {obstacle_slowdown_distance_m: 1.0}").find("must be > obstacle_stop_distance_m"),
@@ -103,4 +107,35 @@ TEST(ControllerParamsTest, ErrorsNameFileLineAndKey) {
   EXPECT_NE(errorOf("weights: {c3: abc}").find("expected a number"), std::string::npos);
   EXPECT_NE(errorOf("follow: {weights: {c5: 1}}").find("follow.weights.c5: unknown key"), std::string::npos);
   EXPECT_NE(errorOf("braitenberg: {sensors: {FR: {up: 1}}}").find("braitenberg.sensors.FR.up"), std::string::npos);
+}
+
+// The controller's field table: every number has a finite documented range that holds its
+// default; calibration bounds lie inside the range; the shipped default file is the table's output.
+TEST(ControllerParamsTest, TableRangesHoldTheDefaults) {
+  const ControllerParams def;
+  int numeric = 0, calibratable = 0;
+  for (const auto& f : controllerTable().rows()) {
+    if (f.type != io::FieldType::Real && f.type != io::FieldType::Angle && f.type != io::FieldType::Int &&
+        f.type != io::FieldType::OptionalReal)
+      continue;
+    ++numeric;
+    EXPECT_TRUE(std::isfinite(f.range.lo) && std::isfinite(f.range.hi)) << f.key;
+    EXPECT_FALSE(f.doc.empty()) << f.key;
+    if (f.type != io::FieldType::OptionalReal) EXPECT_TRUE(f.range.contains(f.get(def))) << f.key << " = " << f.get(def);
+    if (f.calibratable) {
+      ++calibratable;
+      EXPECT_TRUE(f.range.contains(f.calibration.lo) && f.range.contains(f.calibration.hi)) << f.key;
+      EXPECT_TRUE(f.calibration.contains(f.get(def))) << f.key;
+    }
+  }
+  EXPECT_EQ(numeric, 78);  // counted in params.h: top 5, heading 2, speed 7, vfh 18, braitenberg 13, weights 4,
+                           // water_tank 9, follow 8 + 4 weights, detection 8
+  EXPECT_EQ(calibratable, 11);  // the calibration catalogue of calibration.h
+}
+
+TEST(ControllerParamsTest, ShippedDefaultFileIsWhatTheTableWrites) {
+  const std::string shipped = io::readTextFile(std::string(IBIS_SOURCE_DIR) + "/experiments/controllers/ibis_default.yaml");
+  EXPECT_EQ(toYaml(ControllerParams{}, true), shipped);
+  // With doc comments or without, the text reads back to the same parameters.
+  EXPECT_EQ(toYaml(parse(toYaml(ControllerParams{}, true))), toYaml(ControllerParams{}));
 }

@@ -156,8 +156,8 @@ TEST(RobotFile, DefaultIbisFileLoadsWithDocumentedValues) {
 TEST(RobotFile, BadFixturesNameFileLineAndKey) {
   expectBad("bad_unknown_key.yaml", 8, "sensors.rangefinders[1].colour_deg", "unknown key");
   expectBad("bad_duplicate_name.yaml", 8, "sensors.rangefinders[1].name", "duplicate sensor name 'FL'");
-  expectBad("bad_negative_range.yaml", 7, "sensors.rangefinders[0].range_min_m", "must be >= 0");
-  expectBad("bad_rate_zero.yaml", 14, "sensors.compass.rate_hz", "must be > 0");
+  expectBad("bad_negative_range.yaml", 7, "sensors.rangefinders[0].range_min_m", "must be in [0, 1000], got -");
+  expectBad("bad_rate_zero.yaml", 14, "sensors.compass.rate_hz", "must be in (0, 1000], got 0");
   expectBad("bad_range_order.yaml", 10, "sensors.radars[0].range_min_m", "must be < range_max_m");
   expectBad("bad_pitch.yaml", 8, "sensors.rangefinders[1].mount.pitch_deg", "must be in (-90, 90)");
   expectBad("bad_string_number.yaml", 3, "platform.track_m", "expected a number, got 'wide'");
@@ -172,13 +172,13 @@ TEST(RobotFile, InlineValidation) {
   expectBadText(edit("slip_track_factor: 1.4", "slip_track_factor: 0.9"), 2, "platform.slip_track_factor",
                 "must be in [1, 10]");
   expectBadText(edit("wheel_lag_tau_s: 0.15", "wheel_lag_tau_s: -0.1"), 2, "platform.wheel_lag_tau_s", "[0, 60]");
-  expectBadText(edit("length_m: 1.3", "length_m: 0"), 2, "platform.length_m", "must be > 0");
+  expectBadText(edit("length_m: 1.3", "length_m: 0"), 2, "platform.length_m", "must be in (0, 20], got 0");
   expectBadText(edit("track_m: 0.70", "track_m: 0.90"), 2, "platform.track_m", "must be <= width_m");
   // Mount envelope: body half-length 0.65 + 0.5 m margin.
   expectBadText(edit("{x_m: 0.62, y_m: 0.30", "{x_m: 1.20, y_m: 0.30"), 6, "sensors.rangefinders[0].mount.x_m",
                 "[-1.15, 1.15]");
   expectBadText(edit("z_m: 1.10", "z_m: 1.50"), 11, "sensors.gps.antenna.z_m", "[0, 1.45]");
-  expectBadText(edit("rate_hz: 50", "rate_hz: 2000"), 15, "sensors.odometry.rate_hz", "must be <= 1000");
+  expectBadText(edit("rate_hz: 50", "rate_hz: 2000"), 15, "sensors.odometry.rate_hz", "must be in (0, 1000], got 2000");
   expectBadText(edit("side: front", "side: top"), 10, "sensors.bumpers[0].side", "front, rear");
   expectBadText(edit("{name: radar_front", "{name: FL"), 8, "sensors.radars[0].name", "duplicate sensor name");
   expectBadText(edit("{name: bumper_front", "{name: scanner"), 10, "sensors.bumpers[0].name",

@@ -273,7 +273,7 @@ TEST_P(BadWorld, FailsWithFileLineAndKey) {
 INSTANTIATE_TEST_SUITE_P(
     Fixtures, BadWorld,
     ::testing::Values(BadCase{"bad_unknown_key.yaml", 15, "obstacles[0].colour", "unknown key"},
-                      BadCase{"bad_negative_size.yaml", 13, "obstacles[0].width_m", "must be > 0, got -1"},
+                      BadCase{"bad_negative_size.yaml", 13, "obstacles[0].width_m", "must be in (0, 2000], got -1"},
                       BadCase{"bad_nan.yaml", 9, "obstacles[1].radius_m", "finite"},
                       BadCase{"bad_start_inside.yaml", 5, "start", "obstacle 'b1'"},
                       BadCase{"bad_goal_inside.yaml", 6, "goal", "inside obstacle 'c1'"},
@@ -283,18 +283,18 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"bad_reversed_bounds.yaml", 5, "bounds.x_max_m", "must be > x_min_m"},
                       BadCase{"bad_string_number.yaml", 8, "obstacles[0].height_m", "expected a number, got 'tall'"},
                       BadCase{"bad_overhang_zmin.yaml", 9, "obstacles[1].z_min_m", "must be > 0"},
-                      BadCase{"bad_box_zmin.yaml", 8, "obstacles[0].z_min_m", "must be >= 0"},
+                      BadCase{"bad_box_zmin.yaml", 8, "obstacles[0].z_min_m", "must be in [0, 2000], got -"},
                       BadCase{"bad_latitude.yaml", 4, "origin.latitude_deg", "must be in [-90, 90]"},
                       BadCase{"bad_top_key.yaml", 7, "robot", "unknown key"},
-                      BadCase{"bad_hole_depth.yaml", 8, "obstacles[0].depth_m", "must be > 0"},
+                      BadCase{"bad_hole_depth.yaml", 8, "obstacles[0].depth_m", "must be in (0, 2000], got 0"},
                       BadCase{"bad_duplicate_key.yaml", 9, "obstacles[1].radius_m", "duplicate key"},
                       BadCase{"bad_hex_float.yaml", 9, "obstacles[1].radius_m", "must be a decimal number"},
                       BadCase{"bad_octal.yaml", 9, "obstacles[1].y_m", "must be a decimal number"},
                       BadCase{"bad_unclosed_quote.yaml", 2, "name", "quoted string is never closed"},
                       BadCase{"bad_tag.yaml", 9, "obstacles[1].x_m", "explicit YAML tags (!!float)"},
                       BadCase{"bad_huge_bounds.yaml", 3, "bounds.x_max_m", "world width (x_max_m - x_min_m) of 10005 m"},
-                      BadCase{"bad_origin_height.yaml", 4, "origin.height_m", "must be in [-1000, 10000] m"},
-                      BadCase{"bad_huge_obstacle.yaml", 8, "obstacles[0]", "a dimension of 1e+12 m"}),
+                      BadCase{"bad_origin_height.yaml", 4, "origin.height_m", "must be in [-1000, 10000], got"},
+                      BadCase{"bad_huge_obstacle.yaml", 8, "obstacles[0].length_m", "must be in (0, 2000], got 1e+12"}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       std::string n = info.param.file;
       n = n.substr(4, n.size() - 9);  // strip "bad_" and ".yaml"

@@ -21,7 +21,8 @@
 /// uniform in [0.05, 0.95]^p from ibis::Rng(start_seed).child("calibration/start/<k>"); the lowest
 /// final cost wins. Everything is deterministic: same spec, options -> same result.
 ///
-/// Free parameters (the catalogue; the default set is marked *):
+/// Free parameters (the catalogue: the calibratable rows of control/params_table.h, with their
+/// bounds; the default set is marked *):
 ///  * semiautonomy_speed_max_mps        [1.0, 1.6] m/s  wheel-command cap: vmax (study 1.34 m/s)
 ///  * speed.proximity_slowdown_m        [1.0, 8.0] m    clearance below which V ramps down: vmean, S
 ///  * speed.proximity_speed_min         [0.1, 0.8]      V share kept right beside an obstacle: vmean, S
@@ -50,14 +51,14 @@
 namespace ibis::calibration {
 
 /// One free parameter: a name (its YAML key path in the controller file), physical bounds and
-/// accessors into ControllerParams.
+/// accessors into ControllerParams (from its row of the controller table).
 struct CalibParam {
   std::string name;
   double lo{0.0}, hi{1.0};  ///< physical bounds (YAML units: *_deg keys in degrees)
   std::string unit;
   std::string doc;
-  double (*get)(const control::ControllerParams&){nullptr};
-  void (*set)(control::ControllerParams&, double){nullptr};
+  std::function<double(const control::ControllerParams&)> get;  ///< in YAML units
+  std::function<void(control::ControllerParams&, double)> set;
 
   [[nodiscard]] double toNormalised(double physical) const { return (physical - lo) / (hi - lo); }
   /// u is clamped to [0, 1], so the result is always within the bounds.

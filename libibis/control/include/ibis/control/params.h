@@ -205,7 +205,11 @@ struct ControllerParams {
 /// Absent keys keep the in-class defaults.
 [[nodiscard]] ControllerParams parseControllerParams(const io::Node& node);
 [[nodiscard]] ControllerParams loadControllerParams(const std::string& path);
-/// Every parameter as YAML text that parseControllerParams reads back (provenance).
-[[nodiscard]] std::string toYaml(const ControllerParams& p);
+/// Every parameter as YAML text that parseControllerParams reads back bit for bit (provenance,
+/// calibration output); with docs, each key's doc line as a comment and the file's header
+/// (`ibis defaults controller`, experiments/controllers/ibis_default.yaml).
+[[nodiscard]] std::string toYaml(const ControllerParams& p, bool docs = false);
+/// The controller parameters' reference (docs/parameters.md).
+[[nodiscard]] std::string controllerMarkdown();
 
 }  // namespace ibis::control

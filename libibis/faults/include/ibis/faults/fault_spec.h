@@ -95,5 +95,9 @@ struct FaultSpec {
 [[nodiscard]] std::string describe(const FaultSpec& f);
 /// The list as a YAML sequence that parseFaults reads back (provenance).
 [[nodiscard]] std::string toYaml(const std::vector<FaultSpec>& faults);
+/// The reference of the fault vocabulary (docs/parameters.md): the keys of every fault, then one
+/// table per fault type (its parameters, the sensor kinds it applies to, how it acts).
+[[nodiscard]] std::string faultCommonMarkdown();
+[[nodiscard]] std::string faultTypesMarkdown();
 
 }  // namespace ibis::faults

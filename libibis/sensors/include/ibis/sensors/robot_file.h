@@ -22,5 +22,12 @@ struct RobotDescription {
 /// physical ranges, duplicate sensor names, mounts outside the body envelope, ...).
 [[nodiscard]] RobotDescription loadRobot(const std::string& path);
 [[nodiscard]] RobotDescription parseRobot(const io::Node& root);
+/// The robot as a robot file (docs: each key's doc line as a comment). The sensor lists are
+/// written one sensor a line.
+[[nodiscard]] std::string toYaml(const RobotDescription& d, bool docs = true);
+/// The reference of every key of a robot file (docs/parameters.md).
+[[nodiscard]] std::string robotMarkdown();
+/// The IBIS robot: experiments/robots/ibis.yaml, built into the library (`ibis defaults robot`).
+[[nodiscard]] RobotDescription defaultRobot();
 
 }  // namespace ibis::sensors

@@ -47,6 +47,9 @@ struct SweepSpec {
 /// and validated here, before anything runs; a factor that expands to nothing is an error.
 [[nodiscard]] SweepSpec loadSweep(const std::string& path);
 
+/// The reference of the sweep factors (docs/parameters.md).
+[[nodiscard]] std::string sweepFactorsMarkdown();
+
 /// A failure set as results.csv names it: "none", "FR", "FR+scanner" (sensors in set order).
 [[nodiscard]] std::string failureSetName(const std::vector<std::string>& set);
 

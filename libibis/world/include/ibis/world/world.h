@@ -79,6 +79,8 @@ struct WorldLimits {
 /// for unknown keys, wrong types, NaN, non-positive sizes, a start or goal inside an obstacle or
 /// outside the bounds, and a world beyond WorldLimits.
 [[nodiscard]] World loadWorld(const std::string& path);
+/// The reference of every key of a world file (docs/parameters.md).
+[[nodiscard]] std::string worldMarkdown();
 
 /// True when the 2D point lies inside the footprint of a ground obstacle or hole (used to
 /// validate starts and goals; overhangs do not count).
