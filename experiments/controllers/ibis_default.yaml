@@ -1,106 +1,100 @@
-# IBIS semiautonomy controller: the default gains (= the in-class defaults of
-# libibis/control/include/ibis/control/params.h; test_control checks that they agree).
-# The study (docs/study.md#3-the-semiautonomy-algorithm-as-published) fixes only the weights and alpha(n); everything else is a
-# reimplementation choice (docs/study.md#44-sub-behaviour-3-modified-vfh-on-the-101-beams), documented in the control headers.
-control_rate_hz: 20
-semiautonomy_speed_max_mps: 1.4     # the study's nominal run peaks at 1.34 m/s
-goal_reach_tolerance_m: 0.5         # paper: goal reached when e <= 0.5 m
-track_eff_factor: 1.4               # slip-corrected track / geometric track (skid steer)
-# operator_abort_t_s: 100           # operator aborts at this time (none by default)
+# IBIS semiautonomy controller: the default gains (written by `ibis defaults controller`;
+# a test checks that this file is exactly what it prints). Each key: its meaning, unit and range.
+# The study fixes only the weights and alpha(n) (docs/study.md#3-the-semiautonomy-algorithm-as-published);
+# every other gain is a reimplementation choice, documented in docs/parameters.md.
 
-heading:                            # sub-behaviour 1: turn toward the goal
-  gain_per_s: 1
-  omega_max_radps: 1                 # was 0.8: turns back to the goal line between obstacles
-
-speed:                              # sub-behaviour 2: common speed V(e, d)
-  goal_slowdown_distance_m: 3
-  obstacle_stop_distance_m: 1.2     # from the body origin (front edge at 0.65 m)
-  obstacle_slowdown_distance_m: 8    # was 6: brake for an obstacle on the path before the VFH (6 m) swerves
-  corridor_half_width_m: 0.75       # robot half width 0.425 + margin
-  avoid_speed_share: 0.6            # share of V carried by sub-behaviours 3 and 4
-  # "nearest obstacle" also beside the path: footprint clearance c scales V by
-  # 0.3 + 0.7 clip(c / 4 m): ~0.5-0.8 m/s passing obstacles, never a stop beside one (scanner points
-  # and remembered holes/overhangs; live rangefinder echoes already slow the robot through f_4)
-  proximity_slowdown_m: 4
-  proximity_speed_min: 0.3
-
-vfh:                                # sub-behaviour 3: modified VFH+ on the 101 beams
-  sector_width_deg: 5
-  span_deg: 90
-  robot_radius_m: 0.6               # r_rs = 0.8 m (was 0.77 + 0.3): between half width 0.425 and
-  safety_distance_m: 0.2            # half-diagonal 0.77; larger closed every 2-2.5 m gap of the paper scenario
-  threshold_low: 1
-  threshold_high: 2
-  a: 1
-  b: 0.027777777777777776          # a - b d_max^2 = 0
-  d_max_m: 6                        # was 8: react to the next obstacle (~5 m apart), not the one after
-  wide_valley_deg: 15               # was 40: a 20 deg border offset kept the robot 2-3 m off everything
-  mu1: 5
-  mu2: 2
-  mu3: 2
-  ground_tolerance_m: 0.5
-  density_stop: 6
-  narrow_speed_factor: 0.5
-  heading_gain_per_s: 1.6666666666666667   # heading.gain_per_s / weights.c3
-  omega_max_radps: 1.6666666666666667      # heading.omega_max_radps / weights.c3
-
-braitenberg:                        # sub-behaviour 4: rangefinders -> wheels (crossed inhibition)
-  ground_tolerance_m: 0.4
-  overhang_clearance_height_m: 1.05 # robot height 0.95 + 0.1
-  proximity_near_m: 0.5
-  proximity_far_m: 4
-  hole_proximity: 0.8
-  slow_gain: 1
-  turn_gain: 1.5
-  side_weight: 0.3
-  centre_bias: 0.6                  # tuned: rangefinder-only avoidance must turn off a dead-ahead obstacle
-  turn_speed_mps: 1.5               # was 2: side units passing an obstacle 1 m away threw the robot off course
-  # short-term memory of holes and overhangs (seen only briefly: a hole while a ground spot lies
-  # in it, an overhang right in front); they join the VFH histogram, speed law and follow
-  memory_time_s: 20                 # 0 disables
-  memory_range_m: 8
-  memory_merge_m: 0.25
-  # sensors: {FR: {slow: 0.9, left: 0.6, right: 0}}   # optional per-sensor overrides
-
-weights:                            # go to goal and avoid obstacles (paper §3.4)
-  c1: 1
-  c2: 1
-  c3: 0.6
-  c4: 0.4
-
-alpha:                              # credibility alpha(n), paper §4
-  law: power                        # power | linear | power_n | table
-
-water_tank:                         # behaviour switching, paper §3.6
-  enabled: true
-  capacity_m: 3
-  k_exp: 0.5
-  leak_mps: 0.1
-  follow_capacity_factor: 2
-  leave_progress_m: 0.5
-  front_blocked_distance_m: 5       # was 3: a robot stalled 3-4 m before a wall still has it "ahead"
-  leave_max_bearing_deg: 90
-  leave_max_bearing_no_scanner_deg: 30   # scanner failed: only the front rangefinders look there
-  clear_check_distance_m: 5
-
-follow:                             # follow obstacle left/right
-  distance_set_m: 1.3
-  gain_rad_per_m: 0.6
-  max_angle_deg: 45
-  front_turn_distance_m: 4.5        # was 2.5: turn off a wall the robot stalled before
-  front_turn_angle_deg: 60
-  search_angle_deg: 30
-  look_ahead_m: 3
-  look_behind_m: 1
-  weights: {c1: 1, c2: 0.7, c3: 0.6, c4: 0.4}
-
-detection:                          # environment-sensor failure detection, paper §3.5
-  enabled: true
-  sentinel_m: 0.01                  # type 1: the interface's failure flag in the data path
-  sentinel_tolerance_m: 0.000001
-  scanner_sentinel_fraction: 0.5    # scanner failed when >= this fraction of beams reads the sentinel
-  silence_timeout_periods: 5        # failed after 5 sensor periods without a sample ...
-  silence_margin_s: 0.02            # ... plus this
-  startup_timeout_s: 0              # a sensor that never reported: 0 = never flagged
-  latch_after_out_of_envelope: 0    # type 2 values are only filtered (0 = never flag)
-  recovery_valid_samples: 0         # detected failures latch (0 = never recover, as in the study)
+control_rate_hz: 20  # control steps per second; Hz in (0, 1000]
+semiautonomy_speed_max_mps: 1.4  # cap on each wheel command in semiautonomy (the study's run peaks at 1.34 m/s); m/s in (0, 10]
+goal_reach_tolerance_m: 0.5  # goal reached when e <= this (paper: 0.5 m); m in (0, 100]
+track_eff_factor: 1.4  # effective (slip-corrected) track / geometric track; in [1, 5]
+heading:  # sub-behaviour 1: turn toward the goal bearing
+  gain_per_s: 1  # K_psi: omega = K_psi * heading error (vfh.heading_gain_per_s = K_psi / c3 follows in calibration); 1/s in (0, 100]
+  omega_max_radps: 1  # saturation of omega (was 0.8: turn back to the goal line between obstacles); rad/s in (0, 20]
+speed:  # sub-behaviour 2: common speed V(goal distance, nearest obstacle)
+  goal_slowdown_distance_m: 3  # V ramps down linearly inside this goal distance; m in (0, 100]
+  obstacle_stop_distance_m: 1.2  # V = 0 when the nearest obstacle ahead is this close (from the body origin); m in [0, 100]
+  obstacle_slowdown_distance_m: 8  # V ramps down inside this distance (was 6: brake before the VFH swerves); > obstacle_stop_distance_m; m in [0, 100]
+  corridor_half_width_m: 0.75  # half width of the path corridor (robot half width 0.425 + margin); m in (0, 10]
+  avoid_speed_share: 0.6  # share sigma of V carried by sub-behaviours 3 and 4; in [0, 1]
+  proximity_slowdown_m: 4  # footprint clearance below which V ramps down (obstacles beside the path); m in (0, 100]
+  proximity_speed_min: 0.3  # share of V kept right beside an obstacle; in [0, 1]
+vfh:  # sub-behaviour 3: modified VFH+ on the scanner beams
+  sector_width_deg: 5  # histogram sector width; deg in (0, 30]
+  span_deg: 90  # histogram covers body directions [-span, +span]; 2 span a multiple of the sector; deg in (0, 180]
+  robot_radius_m: 0.6  # robot radius of the obstacle enlargement (r_rs = radius + safety); m in (0, 10]
+  safety_distance_m: 0.2  # safety distance of the obstacle enlargement; m in [0, 10]
+  threshold_low: 1  # binary histogram hysteresis: free below; in [0, 1000]
+  threshold_high: 2  # blocked above (>= threshold_low); in between: previous state; in [0, 1000]
+  a: 1  # magnitude m = a - b d^2 (clipped >= 0); in (0, 1000]
+  b: 0.027777777777777776  # a - b d_max^2 = 0; 1/m^2 in [0, 1000]
+  d_max_m: 6  # beams farther than this are ignored (was 8: react to the next obstacle); m in (0, 80]
+  wide_valley_deg: 15  # s_max: wider valleys are wide; the candidate sits s_max/2 inside the border; deg in (0, 180]
+  mu1: 5  # cost weight of the target direction (mu1 > mu2 + mu3); in [0, 1000]
+  mu2: 2  # cost weight of the current heading; in [0, 1000]
+  mu3: 2  # cost weight of the previous direction; in [0, 1000]
+  ground_tolerance_m: 0.5  # a beam is an obstacle when shorter than its ground range - this; m in [0, 10]
+  density_stop: 6  # h_m: polar density ahead that stops the VFH speed; in (0, 1000]
+  narrow_speed_factor: 0.5  # speed factor in a narrow valley; in [0, 1]
+  heading_gain_per_s: 1.6666666666666667  # K3 = heading.gain_per_s / c3; 1/s in (0, 100]
+  omega_max_radps: 1.6666666666666667  # heading.omega_max_radps / c3; rad/s in (0, 20]
+braitenberg:  # sub-behaviour 4: rangefinders -> wheels (Braitenberg 3b, crossed inhibition)
+  ground_tolerance_m: 0.4  # |reading - expected ground range| within this: ground; m in [0, 10]
+  overhang_clearance_height_m: 1.05  # robot height 0.95 + margin 0.1; m in (0, 10]
+  proximity_near_m: 0.5  # proximity 1 at this horizontal distance; m in [0, 100]
+  proximity_far_m: 4  # proximity 0 beyond this (> proximity_near_m); m in [0, 100]
+  hole_proximity: 0.8  # proximity of a detected hole; in [0, 1]
+  slow_gain: 1  # default slow weight = slow_gain * max(0, cos yaw); in [0, 10]
+  turn_gain: 1.5  # default crossed weight = turn_gain * max(0, -/+ sin yaw) * max(cos yaw, side_weight); in [0, 10]
+  side_weight: 0.3  # floor of the cos yaw factor of the crossed weight; in [0, 1]
+  centre_bias: 0.6  # centre sensors also inhibit the left wheels (turn left on ties); in [0, 10]
+  turn_speed_mps: 1.5  # wheel speed scale of the crossed inhibition (was 2); m/s in [0, 10]
+  memory_time_s: 20  # memory of holes and overhangs seen by the rangefinders (0: none); s in [0, 1000]
+  memory_range_m: 8  # forget hazards farther than this from the robot; m in (0, 100]
+  memory_merge_m: 0.25  # a new hazard this close to a remembered one refreshes it; m in (0, 10]
+weights:  # weights c1..c4 of the composite behaviour
+  c1: 1  # goal heading; in [0, 2]
+  c2: 1  # speed; in [0, 2]
+  c3: 0.6  # VFH (scanner); 0 when the scanner has failed; in [0, 2]
+  c4: 0.4  # Braitenberg (rangefinders); times alpha(n); in [0, 2]
+alpha:  # credibility coefficient alpha(n) of the rangefinders, n = failed units
+  law: power  # the law of alpha(n); one of: power, linear, power_n, table
+water_tank:  # WaterTank behaviour switching
+  enabled: true  # false: never switch to a follow behaviour
+  capacity_m: 3  # overflow level (metres of lost progress); m in (0, 1000]
+  k_exp: 0.5  # expected progress = k_exp * v_ref * dt; in [0, 2]
+  leak_mps: 0.1  # leak of the tank; m/s in [0, 10]
+  follow_capacity_factor: 2  # capacity multiplier while following an obstacle; in [1, 100]
+  leave_progress_m: 0.5  # leave follow when e < e_at_switch - this and the goal is clear; m in [0, 100]
+  front_blocked_distance_m: 5  # obstacle ahead: nearest corridor obstacle closer than this (was 3); m in (0, 100]
+  leave_max_bearing_deg: 90  # goal bearing within this to be judged clear; deg in (0, 180]
+  leave_max_bearing_no_scanner_deg: 30  # the same with the scanner failed (only the front rangefinders look there); deg in (0, 180]
+  clear_check_distance_m: 5  # corridor toward the goal checked up to this distance; m in (0, 100]
+follow:  # follow-obstacle behaviours (left/right, at a set lateral distance)
+  distance_set_m: 1.3  # lateral distance from the body axis to the obstacle; m in (0, 20]
+  gain_rad_per_m: 0.6  # heading correction per metre of lateral error; rad/m in (0, 100]
+  max_angle_deg: 45  # largest heading correction; deg in (0, 90]
+  front_turn_distance_m: 4.5  # obstacle ahead closer than this: turn away from it (was 2.5); m in (0, 50]
+  front_turn_angle_deg: 60  # turn away by this angle; deg in (0, 90]
+  search_angle_deg: 30  # obstacle lost: arc toward its side; deg in [0, 90]
+  look_ahead_m: 3  # side window along x_B, ahead; m in (0, 50]
+  look_behind_m: 1  # side window along x_B, behind; m in [0, 50]
+  weights:  # weights c1..c4 of the composite behaviour
+    c1: 1  # goal heading; in [0, 2]
+    c2: 0.7  # speed; in [0, 2]
+    c3: 0.6  # VFH (scanner); 0 when the scanner has failed; in [0, 2]
+    c4: 0.4  # Braitenberg (rangefinders); times alpha(n); in [0, 2]
+detection:  # failure detection of the environment sensors
+  enabled: true  # false: only externally forced health flags count
+  sentinel_m: 0.01  # the interface's failure flag in the data path (type 1); m in [0, 100]
+  sentinel_tolerance_m: 1e-06  # a reading this close to the sentinel is the sentinel; m in [0, 1]
+  scanner_sentinel_fraction: 0.5  # scanner failed when at least this fraction of beams reads the sentinel; in (0, 1]
+  silence_timeout_periods: 5  # failed after this many sensor periods without a sample ...; in (0, 1e+06]
+  silence_margin_s: 0.02  # ... plus this margin; s in [0, 100]
+  startup_timeout_s: 0  # a sensor that never reported is failed after this (0: never); s in [0, 1e+06]
+  latch_after_out_of_envelope: 0  # consecutive out-of-envelope samples that flag a sensor (0: never); in [0, 1e+06]
+  recovery_valid_samples: 0  # consecutive valid samples that clear a failure (0: never, the study); in [0, 1e+06]
+sub_behaviours:  # the registered variant in each sub-behaviour slot (study: the reconstruction)
+  goal_heading: study  # variant of sub-behaviour 1
+  speed: study  # variant of sub-behaviour 2
+  vfh: study  # variant of sub-behaviour 3
+  braitenberg: study  # variant of sub-behaviour 4

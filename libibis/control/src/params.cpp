@@ -20,7 +20,7 @@ void parseAlphaLaw(const io::Node& n, P& p) {
   for (AlphaLaw::Kind k : {AlphaLaw::Kind::Power, AlphaLaw::Kind::Linear, AlphaLaw::Kind::PowerN, AlphaLaw::Kind::Table})
     if (law == toString(k)) p.alpha.kind = k;
 }
-void emitAlphaLaw(YAML::Emitter& e, const P& p) { e << toString(p.alpha.kind); }
+void emitAlphaLaw(YAML::Emitter& e, const P& p, bool) { e << toString(p.alpha.kind); }
 
 void parseAlphaTable(const io::Node& t, P& p) {
   const std::vector<double> v = t.asDoubles();
@@ -30,9 +30,9 @@ void parseAlphaTable(const io::Node& t, P& p) {
     p.alpha.table[i] = v[i];
   }
 }
-void emitAlphaTable(YAML::Emitter& e, const P& p) {
+void emitAlphaTable(YAML::Emitter& e, const P& p, bool) {
   e << YAML::Flow << YAML::BeginSeq;
-  for (double a : p.alpha.table) e << format::roundTrip(a);
+  for (double a : p.alpha.table) e << io::detail::number(a);
   e << YAML::EndSeq;
 }
 bool alphaTablePresent(const P& p) { return p.alpha.kind == AlphaLaw::Kind::Table; }
@@ -52,12 +52,12 @@ void parseSensorWeights(const io::Node& s, P& p) {
     p.braitenberg.sensors.push_back(bw);
   }
 }
-void emitSensorWeights(YAML::Emitter& e, const P& p) {
+void emitSensorWeights(YAML::Emitter& e, const P& p, bool) {
   e << YAML::BeginMap;
   for (const auto& w : p.braitenberg.sensors)
     e << YAML::Key << w.name << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "slow" << YAML::Value
-      << format::roundTrip(w.slow) << YAML::Key << "left" << YAML::Value << format::roundTrip(w.left) << YAML::Key
-      << "right" << YAML::Value << format::roundTrip(w.right) << YAML::EndMap;
+      << io::detail::number(w.slow) << YAML::Key << "left" << YAML::Value << io::detail::number(w.left) << YAML::Key
+      << "right" << YAML::Value << io::detail::number(w.right) << YAML::EndMap;
   e << YAML::EndMap;
 }
 bool sensorWeightsPresent(const P& p) { return !p.braitenberg.sensors.empty(); }

@@ -125,16 +125,16 @@ void parseBeams(const io::Node& b, F& f) {
   if (v.size() != 2) b.fail("needs [from_deg, to_deg], got " + std::to_string(v.size()) + " values");
   f.beams_deg = std::make_pair(v[0], v[1]);
 }
-void emitBeams(YAML::Emitter& e, const F& f) {
-  e << YAML::Flow << YAML::BeginSeq << format::roundTrip(f.beams_deg->first) << format::roundTrip(f.beams_deg->second) << YAML::EndSeq;
+void emitBeams(YAML::Emitter& e, const F& f, bool) {
+  e << YAML::Flow << YAML::BeginSeq << io::detail::number(f.beams_deg->first) << io::detail::number(f.beams_deg->second) << YAML::EndSeq;
 }
 
 /// The keys every fault has (sensor and type are read first: they choose the table).
 std::vector<io::Field<F>> commonRows(bool beams) {
   std::vector<io::Field<F>> r{
-      io::custom<F>("sensor", noParse, [](YAML::Emitter& e, const F& f) { e << YAML::DoubleQuoted << f.sensor; }, nullptr, "",
+      io::custom<F>("sensor", noParse, [](YAML::Emitter& e, const F& f, bool) { e << YAML::DoubleQuoted << f.sensor; }, nullptr, "",
                     "sensor name from the robot file").req(),
-      io::custom<F>("type", noParse, [](YAML::Emitter& e, const F& f) { e << toString(f.type); }, nullptr, "", "the fault type").req(),
+      io::custom<F>("type", noParse, [](YAML::Emitter& e, const F& f, bool) { e << toString(f.type); }, nullptr, "", "the fault type").req(),
       io::real<F>(IBIS_FIELD(F, onset_s), "s", Range::closed(0, kMaxTimeS), "the fault acts from this time").req(),
       io::optionalReal<F>(IBIS_FIELD(F, end_s), "s", Range::closed(0, kMaxTimeS), "... until this time (> onset_s; absent: to the end)"),
   };

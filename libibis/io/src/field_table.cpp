@@ -1,5 +1,8 @@
 #include "ibis/io/field_table.h"
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "ibis/core/format.h"
@@ -75,12 +78,27 @@ std::string readText(const FieldInfo& f, const Node& n) {
   n.fail("unknown value " + format::quoted(v) + "; expected one of: " + list);
 }
 
+namespace {
+/// A whole number as one ("20", not the shortest %g "2e+01"); it reads back as the same double.
+std::string plain(std::string s) {
+  const double v = std::strtod(s.c_str(), nullptr);
+  if (s.find('e') != std::string::npos && v == std::floor(v) && std::fabs(v) < 1e15) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
+  return s;
+}
+}  // namespace
+
+std::string number(double v) { return plain(format::roundTrip(v)); }
+
 std::string scalarText(const FieldInfo& f, double file_value) {
   if (f.type == FieldType::Int) return std::to_string(static_cast<long long>(file_value));
-  return format::roundTrip(file_value);
+  return plain(format::roundTrip(file_value));
 }
 
-std::string angleText(double rad) { return format::roundTripVia(rad, rad2deg, deg2rad); }
+std::string angleText(double rad) { return plain(format::roundTripVia(rad, rad2deg, deg2rad)); }
 
 std::string comment(const FieldInfo& f) {
   std::string c = f.doc;
@@ -97,7 +115,7 @@ std::string comment(const FieldInfo& f) {
 void writeRows(YAML::Emitter& e, const std::vector<const FieldInfo*>& rows, bool docs,
                const std::function<std::optional<std::string>(std::size_t)>& value,
                const std::function<bool(std::size_t)>& present,
-               const std::function<void(std::size_t, YAML::Emitter&)>& custom) {
+               const std::function<void(std::size_t, YAML::Emitter&, bool)>& custom) {
   std::vector<std::string> open;  // the sections being written, outermost first
   e << YAML::BeginMap;
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -114,10 +132,17 @@ void writeRows(YAML::Emitter& e, const std::vector<const FieldInfo*>& rows, bool
       continue;
     }
     if (r.alias) continue;
+    if (r.type == FieldType::Custom && r.block) {
+      e << YAML::Key << r.leaf();
+      if (docs && !r.doc.empty()) e << YAML::Comment(r.doc);
+      e << YAML::Value;
+      custom(i, e, docs);
+      continue;
+    }
     if (r.type == FieldType::Custom) {
       if (!present(i)) continue;
       e << YAML::Key << r.leaf() << YAML::Value;
-      custom(i, e);
+      custom(i, e, false);
     } else {
       const std::optional<std::string> v = value(i);
       if (!v) continue;

@@ -61,7 +61,7 @@ io::Field<T> nameRow(bool required) {
 /// The rows of a ranging sensor: name, mount, `extra`, then the range limits (up to max_m).
 template <class S>
 std::vector<io::Field<S>> rangingRows(double max_m, std::vector<io::Field<S>> extra) {
-  std::vector<io::Field<S>> r{nameRow<S>(true), io::custom<S>(IBIS_NESTED(S, mount, mountTable()), "", "mount pose on the body").req()};
+  std::vector<io::Field<S>> r{nameRow<S>(true), io::nested<S>(IBIS_NESTED(S, mount, mountTable()), "mount pose on the body").req()};
   for (auto& e : extra) r.push_back(std::move(e));
   r.push_back(io::real<S>(IBIS_FIELD(S, range_min_m), "m", Range::closed(0, max_m), "shortest range (< range_max_m)").req());
   r.push_back(io::real<S>(IBIS_FIELD(S, range_max_m), "m", Range::above(0, max_m), "longest range").req());
@@ -104,7 +104,7 @@ const io::FieldTable<ScannerSpec>& scannerTable() {
 
 const io::FieldTable<BumperSpec>& bumperTable();
 void parseSide(const Node& n, BumperSpec& s) { s.front = io::detail::readText(*bumperTable().find("side"), n) == "front"; }
-void emitSide(YAML::Emitter& e, const BumperSpec& s) { e << (s.front ? "front" : "rear"); }
+void emitSide(YAML::Emitter& e, const BumperSpec& s, bool) { e << (s.front ? "front" : "rear"); }
 
 const io::FieldTable<BumperSpec>& bumperTable() {
   using S = BumperSpec;
@@ -123,7 +123,7 @@ const io::FieldTable<GpsSpec>& gpsTable() {
       io::real<S>(IBIS_FIELD(S, rate_hz), "Hz", kRate, "fixes per second").req(),
       io::real<S>(IBIS_FIELD(S, noise_std_m), "m", Range::closed(0, 100), "horizontal noise per axis, standard deviation").req(),
       io::real<S>(IBIS_FIELD(S, noise_vertical_std_m), "m", Range::closed(0, 100), "vertical noise, standard deviation").req(),
-      io::custom<S>(IBIS_NESTED(S, antenna, mountTable()), "", "antenna position (the lever arm)").req(),
+      io::nested<S>(IBIS_NESTED(S, antenna, mountTable()), "antenna position (the lever arm)").req(),
       io::integer<S>(IBIS_FIELD(S, satellites), "", Range::closed(4, 64), "satellites in view (a 3D fix needs >= 4)").req(),
       io::real<S>(IBIS_FIELD(S, hdop), "", Range::above(0, 100), "horizontal dilution of precision").req(),
   });
@@ -189,23 +189,23 @@ const io::FieldTable<RobotDescription>& robotTable() {
   using R = RobotDescription;
   static const io::FieldTable<R> t({
       io::text<R>(IBIS_FIELD(R, name), "name of the robot").req(),
-      io::custom<R>(IBIS_NESTED(R, platform, platformTable()), "", "the skid-steer platform (see platform)").req(),
+      io::nested<R>(IBIS_NESTED(R, platform, platformTable()), "the skid-steer platform (see platform)").req(),
       io::section<R>("sensors", "the sensor suite").req(),
-      io::custom<R>(IBIS_NESTED(R, sensors.scanner, scannerTable()), "", "the 2D laser scanner").req(),
+      io::nested<R>(IBIS_NESTED(R, sensors.scanner, scannerTable()), "the 2D laser scanner").req(),
       io::custom<R>("sensors.rangefinders", [](const Node& n, R& r) { readList(n, r.sensors.rangefinders, rangefinderTable()); },
-                    [](YAML::Emitter& e, const R& r) { writeList(e, r.sensors.rangefinders, rangefinderTable()); },
-                    nullptr, "", "the laser rangefinders (at least one)").req(),
+                    [](YAML::Emitter& e, const R& r, bool) { writeList(e, r.sensors.rangefinders, rangefinderTable()); },
+                    nullptr, "", "the laser rangefinders (at least one)").req().asBlock(),
       io::custom<R>("sensors.radars", [](const Node& n, R& r) { readList(n, r.sensors.radars, radarTable()); },
-                    [](YAML::Emitter& e, const R& r) { writeList(e, r.sensors.radars, radarTable()); }, nullptr, "",
-                    "the radar presence sensors").req(),
+                    [](YAML::Emitter& e, const R& r, bool) { writeList(e, r.sensors.radars, radarTable()); }, nullptr, "",
+                    "the radar presence sensors").req().asBlock(),
       io::custom<R>("sensors.bumpers", [](const Node& n, R& r) { readList(n, r.sensors.bumpers, bumperTable()); },
-                    [](YAML::Emitter& e, const R& r) { writeList(e, r.sensors.bumpers, bumperTable()); }, nullptr, "",
-                    "the tactile bumpers").req(),
-      io::custom<R>(IBIS_NESTED(R, sensors.gps, gpsTable()), "", "the GPS receiver").req(),
-      io::custom<R>(IBIS_NESTED(R, sensors.compass, compassTable()), "", "the compass").req(),
-      io::custom<R>(IBIS_NESTED(R, sensors.inclinometer, inclinometerTable()), "", "the inclinometer").req(),
-      io::custom<R>(IBIS_NESTED(R, sensors.imu, imuTable()), "", "the inertial measurement unit").req(),
-      io::custom<R>(IBIS_NESTED(R, sensors.odometry, odometryTable()), "", "the wheel odometry").req(),
+                    [](YAML::Emitter& e, const R& r, bool) { writeList(e, r.sensors.bumpers, bumperTable()); }, nullptr, "",
+                    "the tactile bumpers").req().asBlock(),
+      io::nested<R>(IBIS_NESTED(R, sensors.gps, gpsTable()), "the GPS receiver").req(),
+      io::nested<R>(IBIS_NESTED(R, sensors.compass, compassTable()), "the compass").req(),
+      io::nested<R>(IBIS_NESTED(R, sensors.inclinometer, inclinometerTable()), "the inclinometer").req(),
+      io::nested<R>(IBIS_NESTED(R, sensors.imu, imuTable()), "the inertial measurement unit").req(),
+      io::nested<R>(IBIS_NESTED(R, sensors.odometry, odometryTable()), "the wheel odometry").req(),
   });
   return t;
 }

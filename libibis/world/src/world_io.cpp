@@ -69,7 +69,7 @@ void noType(const io::Node&, O&) {}
 /// The rows every obstacle has: type, name and the centre.
 template <class O>
 std::vector<io::Field<O>> placeRows(const char* type) {
-  return {io::custom<O>("type", noType<O>, [](YAML::Emitter&, const O&) {}, [](const O&) { return false; }, "",
+  return {io::custom<O>("type", noType<O>, [](YAML::Emitter&, const O&, bool) {}, [](const O&) { return false; }, "",
                         std::string("the obstacle type: ") + type).req(),
           io::text<O>(IBIS_FIELD(O, name), "unique obstacle name (default: <type><index>)"),
           io::real<O>("x_m", IBIS_MEMBER(O, centre_m.x()), "m", kCoord, "centre, x in the world frame").req(),

@@ -30,7 +30,7 @@
 /// table (`table` is an expression giving a FieldTable of the member's type).
 #define IBIS_NESTED(T, path, table)                                                  \
   #path, [](const ::ibis::io::Node& n_, T& s_) { (table).read(n_, s_.path); },       \
-      [](YAML::Emitter& e_, const T& s_) { (table).write(e_, s_.path, false); }, nullptr
+      [](YAML::Emitter& e_, const T& s_, bool docs_) { (table).write(e_, s_.path, docs_); }
 
 namespace ibis::io {
 
@@ -64,6 +64,7 @@ struct FieldInfo {
   Range range;
   std::string doc;  ///< one line
   bool required{false};
+  bool block{false};  ///< Custom written as a block map: the doc comment goes after the key
   bool alias{false};  ///< another spelling of a quantity (e.g. in degrees): read, never written
   bool calibratable{false};
   Range calibration;                 ///< bounds of `ibis calibrate` (file units)
@@ -81,11 +82,12 @@ struct Field : FieldInfo {
   std::string& (*text)(T&){nullptr};
   std::optional<double>& (*optional_real)(T&){nullptr};
   void (*parse)(const Node&, T&){nullptr};         ///< Custom
-  void (*emit)(YAML::Emitter&, const T&){nullptr};  ///< Custom: writes the value
+  void (*emit)(YAML::Emitter&, const T&, bool docs){nullptr};  ///< Custom: writes the value
   bool (*present)(const T&){nullptr};               ///< Custom: written only when this says so
 
   Field&& req() && { required = true; return std::move(*this); }
   Field&& aliasOf() && { alias = true; return std::move(*this); }
+  Field&& asBlock() && { block = true; return std::move(*this); }
   /// May be fitted by `ibis calibrate` within [lo, hi] (file units).
   Field&& calib(double lo, double hi) && {
     calibratable = true;
@@ -146,10 +148,18 @@ Field<T> optionalReal(std::string key, std::optional<double>& (*ref)(T&), std::s
   return f;
 }
 template <class T>
-Field<T> custom(std::string key, void (*parse)(const Node&, T&), void (*emit)(YAML::Emitter&, const T&),
+Field<T> custom(std::string key, void (*parse)(const Node&, T&), void (*emit)(YAML::Emitter&, const T&, bool),
                 bool (*present)(const T&), std::string unit, std::string doc, std::vector<std::string> choices = {}) {
   Field<T> f = row<T>(std::move(key), FieldType::Custom, std::move(unit), Range{}, std::move(doc));
   f.choices = std::move(choices), f.parse = parse, f.emit = emit, f.present = present;
+  return f;
+}
+/// A nested map with its own table (IBIS_NESTED): written as a block, its doc after the key.
+template <class T>
+Field<T> nested(std::string key, void (*parse)(const Node&, T&), void (*emit)(YAML::Emitter&, const T&, bool),
+                std::string doc) {
+  Field<T> f = custom<T>(std::move(key), parse, emit, nullptr, "", std::move(doc));
+  f.block = true;
   return f;
 }
 
@@ -167,12 +177,13 @@ std::string readText(const FieldInfo& f, const Node& n);
 void writeRows(YAML::Emitter& e, const std::vector<const FieldInfo*>& rows, bool docs,
                const std::function<std::optional<std::string>(std::size_t)>& value,
                const std::function<bool(std::size_t)>& present,
-               const std::function<void(std::size_t, YAML::Emitter&)>& custom);
+               const std::function<void(std::size_t, YAML::Emitter&, bool)>& custom);
 std::string comment(const FieldInfo& f);  ///< the doc comment of a row: "doc [unit; range]"
 /// The Markdown reference of the rows; value(i) is the default's text ("" when none).
 std::string markdown(const std::vector<const FieldInfo*>& rows, const std::function<std::string(std::size_t)>& value);
 std::string scalarText(const FieldInfo& f, double file_value);  ///< shortest exact decimal (int for Int)
-std::string angleText(double rad);  ///< the shortest degrees that read back as exactly `rad`
+std::string angleText(double rad);
+std::string number(double v);  ///< the shortest decimal that reads back as exactly v ("20", "0.1")  ///< the shortest degrees that read back as exactly `rad`
 }  // namespace detail
 
 template <class T>
@@ -214,7 +225,7 @@ class FieldTable {
     detail::writeRows(
         e, info_, docs, [&](std::size_t i) { return valueText(rows_[i], v); },
         [&](std::size_t i) { return !rows_[i].present || rows_[i].present(v); },
-        [&](std::size_t i, YAML::Emitter& out) { rows_[i].emit(out, v); });
+        [&](std::size_t i, YAML::Emitter& out, bool d) { rows_[i].emit(out, v, d); });
   }
 
   /// The whole file: `header` lines as comments, then the map.
@@ -233,7 +244,7 @@ class FieldTable {
         if (f.present && !f.present(defaults)) return std::string();
         YAML::Emitter e;
         e << YAML::Flow;
-        f.emit(e, defaults);
+        f.emit(e, defaults, false);
         return std::string(e.c_str());
       }
       return valueText(f, defaults).value_or("");
