@@ -327,7 +327,7 @@ std::string toYaml(const std::vector<FaultSpec>& faults) {
 std::string faultTypesMarkdown() {
   std::string md;
   for (const auto& row : faultTypeRows()) {
-    md += "### `" + std::string(toString(row.type)) + "`\n\n" + row.acts + ".\n\nApplies to: ";
+    md += "### `" + std::string(toString(row.type)) + "`\n\nHow it acts: " + row.acts + ".\n\nApplies to: ";
     for (std::size_t i = 0; i < row.kinds.size(); ++i) md += std::string(i ? ", " : "") + toString(row.kinds[i]);
     md += row.beam_wise ? " (scanner: optionally only the beams of `beams_deg`).\n\n" : ".\n\n";
     if (row.params.empty()) {
@@ -335,7 +335,16 @@ std::string faultTypesMarkdown() {
       continue;
     }
     std::vector<io::Field<F>> rows;
-    for (const Param& p : row.params) rows.push_back(p.field);
+    for (const Param& p : row.params) {
+      io::Field<F> f = p.field;
+      if (!p.only.empty()) {
+        f.doc += " (";
+        for (std::size_t i = 0; i < p.only.size(); ++i) f.doc += std::string(i ? ", " : "") + toString(p.only[i]);
+        f.doc += ")";
+      }
+      if (p.one_of) f.doc += std::string("; give exactly one of this and `") + p.one_of + "`";
+      rows.push_back(std::move(f));
+    }
     md += io::FieldTable<F>(std::move(rows)).markdown(FaultSpec{}) + "\n";
   }
   return md;
