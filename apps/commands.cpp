@@ -62,6 +62,7 @@ void registerCommands(CLI::App& app, Commands& commands) {
   addSweepCommand(app, commands);
   addCompareCommand(app, commands);
   addCalibrateCommand(app, commands);
+  addReconstructCommand(app, commands);
   addReplayCommand(app, commands);
   addRawlogCommand(app, commands);
 }

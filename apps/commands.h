@@ -33,6 +33,7 @@ void addPlanCommand(CLI::App& app, Commands& commands);
 void addSweepCommand(CLI::App& app, Commands& commands);
 void addCompareCommand(CLI::App& app, Commands& commands);
 void addCalibrateCommand(CLI::App& app, Commands& commands);
+void addReconstructCommand(CLI::App& app, Commands& commands);
 void addReplayCommand(CLI::App& app, Commands& commands);
 void addRawlogCommand(CLI::App& app, Commands& commands);
 

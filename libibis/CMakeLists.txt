@@ -66,7 +66,7 @@ ibis_module(experiment PUBLIC ibis_sim ibis_control ibis_teleop ibis_metrics ibi
                        PRIVATE ibis_io mrpt::nav mrpt::io mrpt::maps mrpt::kinematics)
 target_compile_definitions(ibis_experiment PRIVATE IBIS_VERSION="${PROJECT_VERSION}" IBIS_GIT_REVISION="${IBIS_GIT_REVISION}")
 ibis_module(sweep PUBLIC ibis_experiment PRIVATE ibis_io)
-ibis_module(calibration PUBLIC ibis_experiment PRIVATE ibis_io Ceres::ceres)
+ibis_module(calibration PUBLIC ibis_experiment PRIVATE ibis_sweep ibis_io Ceres::ceres)
 find_package(ZLIB REQUIRED)
 ibis_module(replay PUBLIC ibis_experiment
                    PRIVATE ibis_io mrpt::obs mrpt::io mrpt::nav mrpt::kinematics mrpt::maps ZLIB::ZLIB)

@@ -122,6 +122,25 @@ experiment::ReferenceIndices calibrationReference(const experiment::ExperimentSp
 
 // --- objective
 
+SeedIndices runIndices(const experiment::ExperimentSpec& spec, const experiment::RunSpec& run) {
+  const double d0 = std::max(1e-3, (spec.goal_m - spec.start.position()).norm());
+  const experiment::RunResult res = experiment::runOne(spec, run, experiment::RunOutputs{});
+  const auto& q = res.indices;
+  SeedIndices si;
+  si.v = {q.E_m2s, q.S_mps, q.s_m, q.T_s, q.vmax_mps, q.vmean_mps};
+  si.reached = q.reached;
+  if (!q.reached) {
+    // Finite and growing with the goal distance left, so the fit is pushed toward reaching it.
+    const double left = std::max(0.0, res.final_goal_distance_m);
+    si.v[2] = q.vmean_mps * res.duration_s + left;
+    si.v[3] = spec.t_max_s * (1.0 + left / d0);
+  }
+  for (double& x : si.v)
+    if (!std::isfinite(x)) x = 0.0;  // e.g. vmax NaN for a run that never moved
+  si.collided = res.collisions > 0;
+  return si;
+}
+
 CalibrationObjective::CalibrationObjective(experiment::ExperimentSpec spec, experiment::RunSpec run, std::vector<CalibParam> params,
                                            std::vector<std::uint64_t> seeds, experiment::ReferenceIndices reference)
     : spec_(std::move(spec)), run_(std::move(run)), params_(std::move(params)), seeds_(std::move(seeds)) {
@@ -136,26 +155,14 @@ const CalibEvaluation& CalibrationObjective::evaluate(const std::vector<double>&
 
   experiment::ExperimentSpec spec = spec_;
   applyNormalised(params_, u, spec.controller);
-  const double d0 = std::max(1e-3, (spec.goal_m - spec.start.position()).norm());
   CalibEvaluation ev;
   for (const std::uint64_t seed : seeds_) {
     experiment::RunSpec r = run_;
     r.seed = seed;
-    const experiment::RunResult res = experiment::runOne(spec, r, experiment::RunOutputs{});
-    const auto& q = res.indices;
-    std::array<double, 6> v{q.E_m2s, q.S_mps, q.s_m, q.T_s, q.vmax_mps, q.vmean_mps};
-    if (!q.reached) {
-      // Finite and growing with the goal distance left, so the fit is pushed toward reaching it.
-      const double left = std::max(0.0, res.final_goal_distance_m);
-      v[2] = q.vmean_mps * res.duration_s + left;
-      v[3] = spec.t_max_s * (1.0 + left / d0);
-    } else {
-      ++ev.reached;
-    }
-    for (double& x : v)
-      if (!std::isfinite(x)) x = 0.0;  // e.g. vmax NaN for a run that never moved
-    if (res.collisions > 0) ++ev.collided;
-    for (std::size_t k = 0; k < 6; ++k) ev.index[k] += v[k] / static_cast<double>(seeds_.size());
+    const SeedIndices si = runIndices(spec, r);
+    if (si.reached) ++ev.reached;
+    if (si.collided) ++ev.collided;
+    for (std::size_t k = 0; k < 6; ++k) ev.index[k] += si.v[k] / static_cast<double>(seeds_.size());
   }
   for (std::size_t k = 0; k < 6; ++k)
     ev.residual[k] = std::clamp((ev.index[k] - ref_[k]) / ref_[k], -kResidualCap, kResidualCap);

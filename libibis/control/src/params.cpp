@@ -210,6 +210,12 @@ void parseSubBehaviours(const io::Node& n, std::array<std::string, 4>& variants)
   }
 }
 
+void parseReadings(const io::Node& n, ReadingParams& p) {
+  n.allowKeys({"failure_speed_factor", "failed_proximity"});
+  p.failure_speed_factor = n.getDouble("failure_speed_factor", p.failure_speed_factor, 0.0, 1.0);
+  p.failed_proximity = n.getDouble("failed_proximity", p.failed_proximity, 0.0, 1.0);
+}
+
 // --- writing back
 std::string deg(double rad) { return format::exact(rad2deg(rad)); }
 
@@ -232,11 +238,13 @@ const char* toString(AlphaLaw::Kind k) {
   return "?";
 }
 
-ControllerParams parseControllerParams(const io::Node& n) {
+ControllerParams parseControllerParams(const io::Node& n) { return parseControllerParams(n, ControllerParams{}); }
+
+ControllerParams parseControllerParams(const io::Node& n, const ControllerParams& base) {
   n.allowKeys({"control_rate_hz", "semiautonomy_speed_max_mps", "goal_reach_tolerance_m", "track_eff_factor",
                "operator_abort_t_s", "heading", "speed", "vfh", "braitenberg", "weights", "alpha", "water_tank",
-               "follow", "detection", "sub_behaviours"});
-  ControllerParams p;
+               "follow", "detection", "sub_behaviours", "readings"});
+  ControllerParams p = base;
   p.control_rate_hz = positive(n, "control_rate_hz", p.control_rate_hz, 1000.0);
   p.semiautonomy_speed_max_mps = positive(n, "semiautonomy_speed_max_mps", p.semiautonomy_speed_max_mps, 10.0);
   p.goal_reach_tolerance_m = positive(n, "goal_reach_tolerance_m", p.goal_reach_tolerance_m, 100.0);
@@ -252,6 +260,7 @@ ControllerParams parseControllerParams(const io::Node& n) {
   if (auto c = n.find("follow")) parseFollow(*c, p.follow);
   if (auto c = n.find("detection")) parseDetection(*c, p.detection);
   if (auto c = n.find("sub_behaviours")) parseSubBehaviours(*c, p.sub_behaviours);
+  if (auto c = n.find("readings")) parseReadings(*c, p.readings);
   return p;
 }
 
@@ -364,6 +373,12 @@ std::string toYaml(const ControllerParams& p) {
      << "  recovery_valid_samples: " << d.recovery_valid_samples << "\n";
   os << "sub_behaviours:\n";
   for (Slot slot : kSlots) os << "  " << toString(slot) << ": " << p.sub_behaviours[static_cast<std::size_t>(slot)] << "\n";
+  const ReadingParams& r = p.readings;
+  const ReadingParams r0;
+  if (r.failure_speed_factor != r0.failure_speed_factor || r.failed_proximity != r0.failed_proximity)
+    os << "readings:\n"
+       << "  failure_speed_factor: " << format::exact(r.failure_speed_factor) << "\n"
+       << "  failed_proximity: " << format::exact(r.failed_proximity) << "\n";
   return os.str();
 }
 

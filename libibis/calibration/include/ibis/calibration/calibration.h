@@ -90,6 +90,13 @@ struct CalibEvaluation {
   double cost{0.0};                  ///< 0.5 sum r^2 (Ceres' convention)
 };
 
+/// One run's indices with the calibration's finite substitutes for an unreached goal.
+struct SeedIndices {
+  std::array<double, 6> v{};  ///< kCalibIndexNames order
+  bool reached{false}, collided{false};
+};
+[[nodiscard]] SeedIndices runIndices(const experiment::ExperimentSpec& spec, const experiment::RunSpec& run);
+
 struct CalibrationOptions {
   std::vector<std::string> params;   ///< empty: defaultCalibrationParams()
   std::vector<std::uint64_t> seeds;  ///< empty: {run.seed, run.seed + 1, run.seed + 2}

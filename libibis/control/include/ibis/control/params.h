@@ -181,6 +181,17 @@ struct DetectionParams {
   int recovery_valid_samples{0};          ///< consecutive valid samples that clear a failure (0: never, the study)
 };
 
+/// Parameters of the candidate readings of the study's unpublished laws (docs/readings.md), used
+/// only by the variants of control/src/sub_behaviours_readings.cpp. Written back by toYaml only
+/// when they differ from these defaults (older controller files and provenance stay as they were).
+struct ReadingParams {
+  /// Speed variants failure_cap / failure_cap_rf: V is multiplied by this while a failure is
+  /// detected. 0.5 ("half speed") is a round a-priori figure, not fitted to any simulation.
+  double failure_speed_factor{0.5};
+  /// Braitenberg variant failed_max_proximity: the proximity a failed rangefinder is read as.
+  double failed_proximity{1.0};
+};
+
 struct ControllerParams {
   double control_rate_hz{20.0};
   double semiautonomy_speed_max_mps{1.4};  ///< cap on each wheel command in semiautonomy
@@ -199,11 +210,13 @@ struct ControllerParams {
   /// The registered variant in each sub-behaviour slot (goal_heading, speed, vfh, braitenberg;
   /// control/sub_behaviour.h): "study" is the documented reconstruction.
   std::array<std::string, 4> sub_behaviours{{"study", "study", "study", "study"}};
+  ReadingParams readings;
 };
 
 /// Parses and validates a controller map (unknown keys, out-of-range values -> ConfigError).
-/// Absent keys keep the in-class defaults.
+/// Absent keys keep the in-class defaults, or those of `base` (overrides on a controller file).
 [[nodiscard]] ControllerParams parseControllerParams(const io::Node& node);
+[[nodiscard]] ControllerParams parseControllerParams(const io::Node& node, const ControllerParams& base);
 [[nodiscard]] ControllerParams loadControllerParams(const std::string& path);
 /// Every parameter as YAML text that parseControllerParams reads back (provenance).
 [[nodiscard]] std::string toYaml(const ControllerParams& p);
