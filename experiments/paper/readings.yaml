@@ -6,7 +6,7 @@
 description: "The study's unpublished laws: how a detected failure reaches the sub-behaviours"
 base: ../controllers/ibis_default.yaml
 calibrate_on: sim1
-budget: {seeds: 3, starts: 3, max_iterations: 12}
+budget: {seeds: 3, starts: 2, max_iterations: 10}   # the full run fits in ~15 min on 2 busy cores
 readings:
   - name: study
     doc: "Today's reconstruction: a failed channel is left out of sub-behaviour 4, c4 = 0.4 alpha(n), alpha = 1 - (0.13 n)^0.88."

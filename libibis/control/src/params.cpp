@@ -226,6 +226,15 @@ void writeWeights(std::ostringstream& os, const char* indent, const WeightSet& w
      << indent << "c4: " << format::exact(w.c4) << "\n";
 }
 
+/// Only when changed: controller files and provenance written before the readings stay as they were.
+void writeReadings(std::ostringstream& os, const ReadingParams& r) {
+  const ReadingParams r0;
+  if (r.failure_speed_factor == r0.failure_speed_factor && r.failed_proximity == r0.failed_proximity) return;
+  os << "readings:\n"
+     << "  failure_speed_factor: " << format::exact(r.failure_speed_factor) << "\n"
+     << "  failed_proximity: " << format::exact(r.failed_proximity) << "\n";
+}
+
 }  // namespace
 
 const char* toString(AlphaLaw::Kind k) {
@@ -373,12 +382,7 @@ std::string toYaml(const ControllerParams& p) {
      << "  recovery_valid_samples: " << d.recovery_valid_samples << "\n";
   os << "sub_behaviours:\n";
   for (Slot slot : kSlots) os << "  " << toString(slot) << ": " << p.sub_behaviours[static_cast<std::size_t>(slot)] << "\n";
-  const ReadingParams& r = p.readings;
-  const ReadingParams r0;
-  if (r.failure_speed_factor != r0.failure_speed_factor || r.failed_proximity != r0.failed_proximity)
-    os << "readings:\n"
-       << "  failure_speed_factor: " << format::exact(r.failure_speed_factor) << "\n"
-       << "  failed_proximity: " << format::exact(r.failed_proximity) << "\n";
+  writeReadings(os, p.readings);
   return os.str();
 }
 
