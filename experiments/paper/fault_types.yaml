@@ -2,7 +2,7 @@
 # intermittent) against plausible wrong values (type 2: bias, scale, noise, spurious, stuck,
 # max-range glitches) that the envelope filter cannot catch.
 name: fault_types
-experiment: paper.yaml          # the calibrated controller (its runs are replaced by the episodes)
+experiment: paper_study.yaml    # the study reading's calibrated controller (its runs are replaced by the episodes)
 factors:
   failed_sensors:
     sets: [[FR], [FC], [scanner]]

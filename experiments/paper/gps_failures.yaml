@@ -5,7 +5,7 @@
 # `teleop_distance_m` in results.csv tell how each fault was caught. A 9 m jump and a slow drift
 # are not caught by the study's rule: the EKF absorbs them and the robot drives on a biased pose.
 name: gps_failures
-experiment: paper.yaml          # the calibrated controller (its runs are replaced by the episodes)
+experiment: paper_study.yaml    # the study reading's calibrated controller (its runs are replaced by the episodes)
 factors:
   failed_sensors:
     sets: [[], [gps]]

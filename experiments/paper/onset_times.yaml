@@ -1,6 +1,6 @@
 # When does a failure hurt most? FR and the scanner failing at onsets from 0 to 30 s.
 name: onset_times
-experiment: paper.yaml          # the calibrated controller (its runs are replaced by the episodes)
+experiment: paper_study.yaml    # the study reading's calibrated controller (its runs are replaced by the episodes)
 factors:
   failed_sensors:
     sets: [[], [FR], [scanner], [FR, scanner]]

@@ -9,10 +9,12 @@ name: paper
 description: "The study's Simulations 1-3"
 world: ../../maps/paper.yaml
 robot: ../robots/ibis.yaml
-# The controller's free gains are fitted to Simulation 1 alone (`ibis calibrate experiments/paper/paper.yaml
-# --base experiments/controllers/ibis_default.yaml`; the file's header records the fit); sim2 and sim3
-# are then predictions. sim1.yaml keeps the default gains.
-controller: ../controllers/ibis_calibrated.yaml
+# The controller is the reading chosen by `ibis reconstruct experiments/paper/paper.yaml --readings
+# experiments/paper/readings.yaml` (docs/readings.md): failure_cap_rf, today's laws plus half speed
+# while a rangefinder failure is detected, its free gains fitted to Simulation 1 alone; sim2 and
+# sim3 are predictions. paper_study.yaml keeps the `study` reading (the sensitivity sweeps use it);
+# sim1.yaml keeps the default gains.
+controller: ../controllers/ibis_reading.yaml
 t_max_s: 100
 dt_s: 0.01
 runs:

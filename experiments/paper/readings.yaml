@@ -4,9 +4,14 @@
 # every reading on Simulation 1 alone, then predicts Simulations 2 and 3 and scores them.
 # `rests_on` is the statement of the study (as docs/study.md renders it) the reading rests on.
 description: "The study's unpublished laws: how a detected failure reaches the sub-behaviours"
-base: ../controllers/ibis_default.yaml
+# The base is the study reading's Simulation 1 fit (ibis calibrate, 4 starts x 16 iterations):
+# it is start 0 of every reading's calibration. Readings that change only what a detected failure
+# does leave Simulation 1 untouched (nothing fails in it), so their fit stays there; the others
+# (WaterTank, an extra free gain) move from it. One start and 4 iterations keep the full run
+# within ~25 minutes on two shared cores.
+base: ../controllers/ibis_calibrated.yaml
 calibrate_on: sim1
-budget: {seeds: 3, starts: 2, max_iterations: 10}   # the full run fits in ~15 min on 2 busy cores
+budget: {seeds: 3, starts: 1, max_iterations: 4}
 readings:
   - name: study
     doc: "Today's reconstruction: a failed channel is left out of sub-behaviour 4, c4 = 0.4 alpha(n), alpha = 1 - (0.13 n)^0.88."

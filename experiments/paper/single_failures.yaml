@@ -1,7 +1,7 @@
 # Every single environmental sensor failing (type 1, comm_error) at t = 1 s, plus the nominal
 # run, over 4 seeds: the sensitivity ranking of the sensors (README "Sensitivity").
 name: single_failures
-experiment: paper.yaml          # the calibrated controller (its runs are replaced by the episodes)
+experiment: paper_study.yaml    # the study reading's calibrated controller (its runs are replaced by the episodes)
 factors:
   failed_sensors:
     each_of: [FL, FC, FR, FU, SL, SR, B, scanner, radar_front, radar_left, radar_right]
