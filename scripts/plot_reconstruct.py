@@ -62,7 +62,8 @@ def main():
                             x, y, e = float(p["published"]), float(p["mean"]), float(p["sd"])
                             lo, hi = min(lo, y - e), max(hi, y + e)
                             ax.errorbar(x, y, yerr=e, marker=MARKERS[j % len(MARKERS)], color=COLOURS[i % len(COLOURS)],
-                                        ms=4, capsize=2, lw=0.8, mfc="none" if p["calibrated"] == "1" else None)
+                                        ms=4, capsize=2, lw=0.8, mfc="none" if p["calibrated"] == "1" else None,
+                                        zorder=10 + len(names) - i)  # the table's first on top
             pad = 0.08 * (hi - lo if hi > lo else 1.0)
             ax.plot([lo - pad, hi + pad], [lo - pad, hi + pad], color="grey", lw=0.7, ls="--")
             ax.set_xlabel(f"published {label}")
