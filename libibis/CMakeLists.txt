@@ -70,7 +70,7 @@ ibis_module(calibration PUBLIC ibis_experiment PRIVATE ibis_sweep ibis_io Ceres:
 find_package(ZLIB REQUIRED)
 ibis_module(replay PUBLIC ibis_experiment
                    PRIVATE ibis_io mrpt::obs mrpt::io mrpt::nav mrpt::kinematics mrpt::maps ZLIB::ZLIB)
-ibis_module(inputs PUBLIC ibis_core PRIVATE ibis_sweep ibis_experiment ibis_teleop ibis_replay ibis_io)
+ibis_module(inputs PUBLIC ibis_core PRIVATE ibis_calibration ibis_sweep ibis_experiment ibis_teleop ibis_replay ibis_io)
 
 # ibis::ibis: every module, for downstream projects (find_package(ibis); examples/downstream/).
 get_property(ibis_all_modules GLOBAL PROPERTY IBIS_MODULES)

@@ -3,6 +3,7 @@
 # Each reading is a set of overrides on the base controller file; `ibis reconstruct` calibrates
 # every reading on Simulation 1 alone, then predicts Simulations 2 and 3 and scores them.
 # `rests_on` is the statement of the study (as docs/study.md renders it) the reading rests on.
+experiment: paper.yaml          # for `ibis validate`; ibis reconstruct uses its EXPERIMENT argument
 description: "The study's unpublished laws: how a detected failure reaches the sub-behaviours"
 # The base is the study reading's Simulation 1 fit (ibis calibrate, 4 starts x 16 iterations):
 # it is start 0 of every reading's calibration. Readings that change only what a detected failure

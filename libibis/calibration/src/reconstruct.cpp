@@ -61,7 +61,8 @@ Reading parseReading(const io::Node& n, const control::ControllerParams& base, s
 ReadingsSpec loadReadings(const std::string& path, const experiment::ExperimentSpec& spec) {
   const io::Node root = io::Node::loadFile(path);
   root.expectMap();
-  root.allowKeys({"description", "base", "calibrate_on", "budget", "readings"});
+  root.allowKeys({"description", "experiment", "base", "calibrate_on", "budget", "readings"});
+  if (root.has("experiment")) (void)root.at("experiment").inputFile();  // for ibis validate; the command line's wins
   ReadingsSpec rs;
   rs.source_file = path;
   control::ControllerParams base = spec.controller;

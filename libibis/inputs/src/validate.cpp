@@ -6,6 +6,7 @@
 #include "ibis/teleop/teleop_script.h"
 #include "ibis/experiment/experiment_spec.h"
 #include "ibis/sweep/sweep.h"
+#include "ibis/calibration/reconstruct.h"
 #include "ibis/io/yaml.h"
 #include "ibis/replay/label_map.h"
 #include "ibis/replay/recorded_log.h"
@@ -56,6 +57,13 @@ std::string validateFile(const std::string& path) {
   if (root.has("factors") && root.has("experiment")) {
     const sweep::SweepSpec spec = sweep::loadSweep(path);
     return "sweep '" + spec.name + "': " + std::to_string(spec.episodes.size()) + " episodes";
+  }
+  if (root.has("readings")) {
+    // A readings file is checked against the experiment it names (ibis reconstruct takes its own).
+    if (!root.has("experiment")) root.fail("a readings file needs `experiment:` to be validated on its own");
+    const experiment::ExperimentSpec spec = experiment::loadExperiment(root.at("experiment").inputFile());
+    const calibration::ReadingsSpec rs = calibration::loadReadings(path, spec);
+    return "readings: " + std::to_string(rs.readings.size()) + " readings, calibrated on " + rs.calibrate_on;
   }
   if (root.has("world") && root.has("robot")) {
     const experiment::ExperimentSpec spec = experiment::loadExperiment(path);
