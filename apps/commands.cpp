@@ -79,6 +79,7 @@ void registerCommands(CLI::App& app, Commands& commands) {
   addSweepCommand(app, commands);
   addCompareCommand(app, commands);
   addCalibrateCommand(app, commands);
+  addReconstructCommand(app, commands);
   addReplayCommand(app, commands);
   addRawlogCommand(app, commands);
   addDefaultsCommand(app, commands);

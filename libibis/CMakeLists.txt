@@ -75,11 +75,11 @@ ibis_module(experiment PUBLIC ibis_sim ibis_control ibis_teleop ibis_metrics ibi
                        PRIVATE ibis_io mrpt::nav mrpt::io mrpt::maps mrpt::kinematics)
 target_compile_definitions(ibis_experiment PRIVATE IBIS_VERSION="${PROJECT_VERSION}" IBIS_GIT_REVISION="${IBIS_GIT_REVISION}")
 ibis_module(sweep PUBLIC ibis_experiment PRIVATE ibis_io)
-ibis_module(calibration PUBLIC ibis_experiment PRIVATE ibis_io Ceres::ceres)
+ibis_module(calibration PUBLIC ibis_experiment PRIVATE ibis_sweep ibis_io Ceres::ceres)
 find_package(ZLIB REQUIRED)
 ibis_module(replay PUBLIC ibis_experiment
                    PRIVATE ibis_io mrpt::obs mrpt::io mrpt::nav mrpt::kinematics mrpt::maps ZLIB::ZLIB)
-ibis_module(inputs PUBLIC ibis_core PRIVATE ibis_sweep ibis_experiment ibis_teleop ibis_replay ibis_io)
+ibis_module(inputs PUBLIC ibis_core PRIVATE ibis_calibration ibis_sweep ibis_experiment ibis_teleop ibis_replay ibis_io)
 
 # ibis::ibis: every module, for downstream projects (find_package(ibis); examples/downstream/).
 get_property(ibis_all_modules GLOBAL PROPERTY IBIS_MODULES)

@@ -175,6 +175,9 @@ std::vector<io::Field<P>> behaviourRows() {
       text<P>("sub_behaviours.speed", [](P& p) -> std::string& { return variant(p, Slot::Speed); }, "variant of sub-behaviour 2"),
       text<P>("sub_behaviours.vfh", [](P& p) -> std::string& { return variant(p, Slot::Vfh); }, "variant of sub-behaviour 3"),
       text<P>("sub_behaviours.braitenberg", [](P& p) -> std::string& { return variant(p, Slot::Braitenberg); }, "variant of sub-behaviour 4"),
+      section<P>("readings", "parameters of the candidate readings of the study's unpublished laws (docs/readings.md)"),
+      real<P>(IBIS_FIELD(P, readings.failure_speed_factor), "", Range::closed(0, 1), "speed variants failure_cap(_rf): V times this while a failure is detected"),
+      real<P>(IBIS_FIELD(P, readings.failed_proximity), "", Range::closed(0, 1), "Braitenberg variant failed_max_proximity: the proximity a failed rangefinder reads as"),
   };
 }
 #undef IBIS_WEIGHTS
@@ -244,8 +247,10 @@ const char* toString(AlphaLaw::Kind k) {
   return "?";
 }
 
-ControllerParams parseControllerParams(const io::Node& n) {
-  ControllerParams p;
+ControllerParams parseControllerParams(const io::Node& n) { return parseControllerParams(n, ControllerParams{}); }
+
+ControllerParams parseControllerParams(const io::Node& n, const ControllerParams& base) {
+  ControllerParams p = base;
   controllerTable().read(n, p);
   checkCrossFields(n, p);
   return p;
