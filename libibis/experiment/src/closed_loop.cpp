@@ -33,7 +33,8 @@ struct ClosedLoop::Parts {
 
 ClosedLoop::ClosedLoop(const ExperimentSpec& spec, const RunSpec& run, RunResult& result, const std::string& cache_dir)
     : spec_(spec), result_(result) {
-  const Rng run_rng = Rng(run.seed).child("run/" + run.name);
+  // Common random numbers: the noise depends on (world, seed) only, not on the run's name.
+  const Rng run_rng = episodeRng(spec.world.name, run.seed);
   sim_ = std::make_unique<sim::Simulation>(spec.world, spec.robot, spec.start, run_rng);
   // Faults sit between the ideal sensors and the controller: the navigator only sees delivered_.
   injector_ = std::make_unique<faults::FaultInjector>(run.faults, spec.robot.sensors, spec.world.origin, run_rng);

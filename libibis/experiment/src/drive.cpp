@@ -120,7 +120,7 @@ std::vector<std::pair<std::string, double>> statistics(SensorKind kind, const Co
 
 DriveSummary runDrive(const world::World& world, const sensors::RobotDescription& robot,
                       const CommandFunction& command, double duration_s, double dt_s, std::uint64_t seed) {
-  const Rng run_rng = Rng(seed).child("run/0");
+  const Rng run_rng = episodeRng(world.name, seed);  // the same streams as a closed-loop run
   sim::Simulation sim(world, robot, world.start, run_rng);
   const SensorSuiteSpec& spec = robot.sensors;
   const SensorRegistry registry(spec);

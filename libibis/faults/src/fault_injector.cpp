@@ -311,8 +311,13 @@ namespace {
 template <class R>
 void addFault(Channel<R>& ch, std::size_t index, const FaultSpec& f, const Rng& run_rng, double rate_hz,
               const R& prototype) {
-  const std::string stream =
-      "fault/" + std::to_string(index) + "/" + f.sensor + "/" + std::string(toString(f.type));
+  // Keyed by sensor and type, not by the fault's place in the list (common random numbers: adding
+  // a fault on another sensor does not change this one's draws); a repeat on the same sensor and
+  // type gets "#<k>".
+  std::size_t repeat = 0;
+  for (const FaultRt<R>& other : ch.faults) repeat += other.spec->type == f.type ? 1 : 0;
+  const std::string stream = "fault/" + f.sensor + "/" + std::string(toString(f.type)) +
+                             (repeat > 0 ? "#" + std::to_string(repeat) : std::string());
   ch.faults.emplace_back(index, &f, run_rng.child(stream));
   FaultRt<R>& rt = ch.faults.back();
   rt.snapshot = prototype;

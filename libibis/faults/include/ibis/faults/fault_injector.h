@@ -25,7 +25,8 @@
 ///    jam_sigma_m per axis and each sample without fix with probability jam_flap_probability.
 ///    Offsets are applied in ENU about the world's geodetic origin (sensors::geodeticToEnu /
 ///    enuToGeodetic, WGS-84).
-/// Randomness: one stream per fault, run_rng.child("fault/<index>/<sensor>/<type>").
+/// Randomness: one stream per fault, run_rng.child("fault/<sensor>/<type>") (a repeat of the same
+/// sensor and type: "fault/<sensor>/<type>#<k>"), independent of the fault's place in the list.
 /// apply() does not allocate after construction (buffers are sized from the sensor specs), except
 /// for the ledger's onset/end events.
 #include <cstdint>
