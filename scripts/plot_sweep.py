@@ -190,6 +190,46 @@ def panel_onset_success(ax, tag, df, legend="outside"):
     ax.set_title(f"{tag} success vs onset time")
 
 
+def two_factor_rows(df):
+    """Rows of the failure set x onset table: the failure sets when there are few, else the
+    number of failed sensors (256 sets would not be readable)."""
+    if df["failed_sensors"].nunique() <= 16:
+        return "failed_sensors", list(dict.fromkeys(df["failed_sensors"]))
+    return "n_failed", sorted(df["n_failed"].unique())
+
+
+def panel_two_factor(ax, tag, df, a, note):
+    """The interaction table: median of the metric per (failure set, onset), coloured, each cell
+    annotated with its median and the share of episodes that reached the goal (summary.md's
+    failed_sensors x onset_s table)."""
+    key, rows = two_factor_rows(df)
+    onsets = sorted(df["onset_s"].unique())
+    med = np.full((len(rows), len(onsets)), np.nan)
+    share = np.full_like(med, np.nan)
+    for i, r in enumerate(rows):
+        for j, o in enumerate(onsets):
+            g = df[(df[key] == r) & (df["onset_s"] == o)]
+            if len(g):
+                med[i, j] = g["_m"].median()
+                share[i, j] = g["reached"].mean()
+    im = ax.imshow(med, aspect="auto", cmap="viridis", interpolation="nearest")
+    for i in range(len(rows)):
+        for j in range(len(onsets)):
+            if not np.isnan(med[i, j]):
+                light = im.norm(med[i, j]) < 0.5
+                ax.text(j, i, f"{med[i, j]:.3g}\n{share[i, j]:.0%}", ha="center", va="center", fontsize=5.5,
+                        color="w" if light else "k")
+    ax.set_xticks(range(len(onsets)))
+    ax.set_xticklabels([f"{o:g}" for o in onsets], fontsize=7)
+    ax.set_yticks(range(len(rows)))
+    ax.set_yticklabels([str(r) if key == "failed_sensors" else f"{r} failed" for r in rows], fontsize=7)
+    ax.set_xlabel("fault onset [s]")
+    unit = UNITS.get(a.metric)
+    label = f"median {a.metric}" + (f" [{unit}]" if unit else "")
+    ax.figure.colorbar(im, ax=ax, label=label + (f"\n{note}" if note else ""), shrink=0.9)
+    ax.set_title(f"{tag} {'failure set' if key == 'failed_sensors' else 'failed sensors'} × onset: median, reached")
+
+
 def panel_list(df, a, note):
     panels = [lambda ax, tag: panel_sets(ax, tag, df, a, note)]
     if df["n_failed"].nunique() > 1 and df["n_failed"].max() > 1:
@@ -199,6 +239,8 @@ def panel_list(df, a, note):
         panels.append(lambda ax, tag: panel_onset_metric(ax, tag, df, a, "outside" if success else "inside"))
         if success:
             panels.append(lambda ax, tag: panel_onset_success(ax, tag, df, "outside"))
+        if df["failed_sensors"].nunique() > 1:
+            panels.append(lambda ax, tag: panel_two_factor(ax, tag, df, a, note))
     return panels
 
 

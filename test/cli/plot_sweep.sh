@@ -30,10 +30,12 @@ svg="$tmp/out/sensitivity_T_s.svg"
 grep -qF "plot_check: 6 episodes" "$svg" || fail "the title is not the sweep's name"
 grep -qF "three failure sets at two onsets" "$svg" || fail "the title lacks the sweep's description"
 grep -qF "out: 6 episodes" "$svg" && fail "the title is the folder's name"
-# one failed sensor at most and two onsets: (a) per failure set, (b) T_s vs onset, nothing else
+# one failed sensor at most and two onsets: (a) per failure set, (b) T_s vs onset, (c) the
+# failure set x onset table, nothing else
 grep -qF "(a) change per failure set" "$svg" || fail "no panel (a)"
 grep -qF "(b) T_s vs onset time" "$svg" || fail "the onset panel is not (b)"
-grep -qF "(c)" "$svg" && fail "a panel (c) without a third panel"
+grep -qF "(c) failure set × onset" "$svg" || fail "the two-factor table is not (c)"
+grep -qF "(d)" "$svg" && fail "a panel (d) without a fourth panel"
 
 magic() { head -c "$2" "$1" | od -An -tx1 | tr -d ' \n'; }
 "${PLOT[@]}" "$tmp/out" --sweep "$tmp/plot_check.yaml" --out "$tmp/s.png" > /dev/null || fail "plot_sweep.py png"

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <sstream>
 
 #include "ibis/core/format.h"
@@ -14,7 +16,9 @@
 #include "ibis/io/csv.h"
 #include "ibis/io/files.h"
 #include "ibis/sweep/aggregate.h"
+#include "ibis/sweep/analytic.h"
 #include "ibis/sweep/executor.h"
+#include "ibis/sweep/folder.h"
 
 namespace ibis::sweep {
 
@@ -32,7 +36,9 @@ namespace {
 /// A results.csv cell: 9 significant digits, empty for NaN (no value), "inf" for a missed goal.
 std::string num(double v) { return std::isnan(v) ? "" : format::general(v, 9); }
 
-std::string resultRow(const SweepSpec& spec, const Episode& e, const experiment::RunResult& r) {
+}  // namespace
+
+std::string episodeRow(const SweepSpec& spec, const Episode& e, const experiment::RunResult& r) {
   std::ostringstream os;
   os << e.index << ',' << spec.world_names[e.base] << ',' << failureSetName(e.failed_sensors) << ','
      << e.failed_sensors.size() << ',' << '"' << spec.fault_template_names[e.fault_template] << '"' << ','
@@ -46,31 +52,56 @@ std::string resultRow(const SweepSpec& spec, const Episode& e, const experiment:
   return os.str();
 }
 
-std::string header() {
+namespace {
+
+std::string header(const std::vector<std::string>& columns) {
   std::string h;
-  for (const auto& c : resultColumns()) h += (h.empty() ? "" : ",") + c;
+  for (const auto& c : columns) h += (h.empty() ? "" : ",") + c;
   return h;
 }
 
-/// Number of complete rows already in results.csv; a torn last row (an interrupted write) is cut off.
-std::size_t completedRows(const std::string& file) {
+}  // namespace
+
+std::vector<std::string> columnsOf(const SweepSpec& spec) {
+  return spec.analytic.empty() ? resultColumns() : analyticColumns(spec.analytic);
+}
+
+std::map<std::size_t, std::string> readResultRows(const std::string& file, std::size_t n_episodes, bool cut_torn,
+                                                  const std::vector<std::string>& columns) {
+  std::map<std::size_t, std::string> rows;
   std::ifstream in(file, std::ios::binary);
-  if (!in) return 0;
-  io::CsvReader reader(in);
+  if (!in) return rows;
+  const std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::istringstream is(content);
+  io::CsvReader reader(is);
   std::vector<std::string> fields;
-  if (!reader.next(fields) || !reader.complete()) return 0;
-  if (fields != resultColumns())
-    throw ConfigError(Where{file, 1, ""}, "results.csv has other columns than this version of ibis writes; use another --out");
-  std::size_t rows = 0;
+  if (!reader.next(fields) || !reader.complete()) return rows;
+  if (fields != columns)
+    throw ConfigError(Where{file, 1, ""}, "results.csv has other columns than this sweep and version of ibis write; use another --out");
   std::streamoff good_end = reader.endOfLastComplete();
-  while (reader.next(fields) && reader.complete() && fields.size() == resultColumns().size()) {
-    ++rows;
-    good_end = reader.endOfLastComplete();
+  while (reader.next(fields) && reader.complete() && fields.size() == columns.size()) {
+    const std::streamoff end = reader.endOfLastComplete();
+    const std::string line = content.substr(static_cast<std::size_t>(good_end), static_cast<std::size_t>(end - good_end - 1));
+    good_end = end;
+    std::size_t k = 0;
+    if (fields[0].empty() || fields[0].find_first_not_of("0123456789") != std::string::npos || fields[0].size() > 12 ||
+        (k = std::stoul(fields[0])) >= n_episodes || !rows.emplace(k, line).second)
+      throw ConfigError(Where{file, reader.line(), "episode"}, "'" + fields[0] + "': not an episode of this sweep, or listed twice");
   }
   in.close();
-  std::filesystem::resize_file(file, static_cast<std::uintmax_t>(good_end));
+  if (cut_torn) std::filesystem::resize_file(file, static_cast<std::uintmax_t>(good_end));  // a torn last row
   return rows;
 }
+
+void writeResultRows(const std::string& file, const std::map<std::size_t, std::string>& rows,
+                     const std::vector<std::string>& columns) {
+  io::AtomicFile out(file);
+  out.stream() << header(columns) << '\n';
+  for (const auto& [k, line] : rows) out.stream() << line << '\n';
+  out.commit();
+}
+
+namespace {
 
 void drawProgress(std::size_t done, std::size_t total, double elapsed_s, std::size_t done_here) {
   const int width = 30;
@@ -89,25 +120,29 @@ void drawProgress(std::size_t done, std::size_t total, double elapsed_s, std::si
 SweepReport runSweep(const SweepSpec& spec, const SweepOptions& opt) {
   namespace fs = std::filesystem;
   io::createDirectories(opt.out_dir);
+  const FolderLock lock(opt.out_dir);  // refuses a second sweep racing for this folder
+  claimFolder(opt.out_dir, identityOf(spec, opt.shard), opt.resume);
   const std::string results_file = opt.out_dir + "/results.csv";
   const std::string timings_file = opt.out_dir + "/timings.csv";
   SweepReport report;
-  report.episodes_total = spec.episodes.size();
-  std::size_t start = 0;
-  if (opt.resume) {
-    start = completedRows(results_file);
-  } else if (fs::exists(results_file)) {
-    fs::remove(results_file);
+  std::map<std::size_t, std::string> done;
+  if (opt.resume) done = readResultRows(results_file, spec.episodes.size(), true, columnsOf(spec));
+  if (done.empty() && fs::exists(results_file)) fs::remove(results_file);  // nothing to keep (a torn header at most)
+  std::vector<std::size_t> tasks;
+  for (std::size_t i = 0; i < spec.episodes.size(); ++i) {
+    if (!opt.shard.holds(i)) continue;
+    ++report.episodes_total;
+    if (!done.count(i)) tasks.push_back(i);
   }
-  report.episodes_skipped = start;
+  report.episodes_skipped = report.episodes_total - tasks.size();
+  // Resuming a merged folder with gaps: rows come in out of order, so the file is rewritten sorted.
+  const bool in_order = tasks.empty() || done.empty() || done.rbegin()->first < tasks.front();
   std::ofstream results(results_file, std::ios::app | std::ios::binary);
-  if (start == 0) results << header() << '\n' << std::flush;
+  if (done.empty()) results << header(columnsOf(spec)) << '\n' << std::flush;
   std::ofstream timings(timings_file, opt.resume ? std::ios::app : std::ios::trunc);
   if (!opt.resume || fs::file_size(timings_file) == 0) timings << "episode,worker,wall_s\n" << std::flush;
   if (!results || !timings) throw io::OutputError(results ? timings_file : results_file, "cannot open for writing");
 
-  std::vector<std::size_t> tasks;
-  for (std::size_t i = start; i < spec.episodes.size(); ++i) tasks.push_back(i);
   const auto t0 = std::chrono::steady_clock::now();
   const bool bar = opt.progress && isatty(STDERR_FILENO);
   ExecutorOptions eo;
@@ -117,14 +152,15 @@ SweepReport runSweep(const SweepSpec& spec, const SweepOptions& opt) {
   };
   const auto row = [&spec](std::size_t i) {
     const Episode& e = spec.episodes[i];
-    return resultRow(spec, e, experiment::runOne(spec.bases[e.base], e.run, experiment::RunOutputs{}));
+    if (!spec.analytic.empty()) return analyticRow(spec, e);
+    return episodeRow(spec, e, experiment::runOne(spec.bases[e.base], e.run, experiment::RunOutputs{}));
   };
   const auto sink = [&](std::size_t, const std::string& r) {
     results << r << '\n' << std::flush;
     if (!results) throw io::OutputError(results_file, "write failed (disk full?)");
     ++report.episodes_run;
     if (bar)
-      drawProgress(start + report.episodes_run, spec.episodes.size(),
+      drawProgress(report.episodes_skipped + report.episodes_run, report.episodes_total,
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), report.episodes_run);
   };
   execute(tasks, row, sink, eo);
@@ -132,8 +168,32 @@ SweepReport runSweep(const SweepSpec& spec, const SweepOptions& opt) {
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   results.close();
   if (!results) throw io::OutputError(results_file, "write failed (disk full?)");
-  io::writeFileAtomically(opt.out_dir + "/summary.md", aggregateResults(results_file, opt.out_dir + "/summary.csv"));
+  if (!in_order)
+    writeResultRows(results_file, readResultRows(results_file, spec.episodes.size(), false, columnsOf(spec)), columnsOf(spec));
+  if (spec.analytic.empty())  // an analytic sweep has no factor levels to summarise
+    io::writeFileAtomically(opt.out_dir + "/summary.md", aggregateResults(results_file, opt.out_dir + "/summary.csv"));
   return report;
+}
+
+std::string runEpisode(const SweepSpec& spec, std::size_t k, const std::string& out_dir, const std::string& command_line) {
+  if (k >= spec.episodes.size())
+    throw ConfigError(Where{spec.source_file, 0, ""}, "--episode " + std::to_string(k) + ": the sweep has " +
+                                                          std::to_string(spec.episodes.size()) + " episodes (0.." +
+                                                          std::to_string(spec.episodes.size() - 1) + ")");
+  const Episode& e = spec.episodes[k];
+  if (!spec.analytic.empty()) {
+    io::createDirectories(out_dir);
+    const std::string row = analyticRow(spec, e);
+    io::writeFileAtomically(out_dir + "/results.csv", header(columnsOf(spec)) + "\n" + row + "\n");
+    return row;
+  }
+  experiment::RunOutputs o;
+  o.dir = out_dir + "/" + e.run.name;
+  o.command_line = command_line;
+  io::createDirectories(o.dir);
+  const std::string row = episodeRow(spec, e, experiment::runOne(spec.bases[e.base], e.run, o));
+  io::writeFileAtomically(out_dir + "/results.csv", header(columnsOf(spec)) + "\n" + row + "\n");
+  return row;
 }
 
 }  // namespace ibis::sweep

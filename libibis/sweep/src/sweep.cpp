@@ -12,6 +12,8 @@
 #include "ibis/core/sensor_registry.h"
 #include "ibis/faults/fault_spec.h"
 #include "ibis/io/yaml.h"
+#include "ibis/sweep/analytic.h"
+#include "ibis/sweep/design.h"
 #include "ibis/world/contact.h"
 
 namespace ibis::sweep {
@@ -107,19 +109,37 @@ std::string templateName(const io::Node& t) {
   return params.empty() ? name : name + "(" + params + ")";
 }
 
+/// The size first: a sweep too large to expand is refused before anything is allocated or run.
+void refuseHugeSweep(const io::Node& factors, std::initializer_list<std::size_t> sizes) {
+  long double n = 1.0L;
+  for (const std::size_t k : sizes) n *= static_cast<long double>(k);
+  if (n > static_cast<long double>(SweepSpec::kMaxEpisodes))
+    factors.fail("the factors expand to " + std::to_string(static_cast<unsigned long long>(std::min(n, 1e19L))) +
+                 " episodes; at most " + std::to_string(SweepSpec::kMaxEpisodes) + " (split the study into several sweeps)");
+}
 
 }  // namespace
 
 SweepSpec loadSweep(const std::string& path) {
   const io::Node root = io::Node::loadFile(path);
-  root.allowKeys({"name", "description", "experiment", "factors"});
+  root.allowKeys({"name", "description", "experiment", "factors", "design", "analytic"});
   SweepSpec spec;
   spec.source_file = path;
   spec.name = root.getString("name", std::filesystem::path(path).stem().string());
+  if (const auto kind = root.find("analytic")) {  // a function with known indices (sweep/analytic.h)
+    if (root.has("experiment") || root.has("factors")) kind->fail("an analytic sweep has a design, no experiment and no factors");
+    expandAnalytic(*kind, root.at("design"), spec);
+    return spec;
+  }
   const io::Node exp_node = root.at("experiment");
   const std::string exp_file = exp_node.resolvePath(exp_node.asString());
   if (!std::filesystem::is_regular_file(exp_file)) exp_node.fail("file not found: " + exp_file);
   const experiment::ExperimentSpec base = experiment::loadExperiment(exp_file);
+  if (const auto design = root.find("design")) {  // a design matrix instead of factors (sweep/design.h)
+    if (root.has("factors")) design->fail("give either factors or design, not both");
+    expandDesign(*design, base, spec);
+    return spec;
+  }
 
   const io::Node factors = root.at("factors");
   factors.allowKeys({"failed_sensors", "include_nominal", "faults", "onset_s", "seeds", "worlds"});
@@ -185,6 +205,8 @@ SweepSpec loadSweep(const std::string& path) {
       spec.bases.push_back(std::move(b));
     }
   }
+
+  refuseHugeSweep(factors, {spec.bases.size(), sets.size(), templates.size(), onsets.size(), seeds.size()});
 
   // Expand in a fixed order: world, failure set, fault template, onset, seed. Every distinct
   // (set, template, onset) schedule is parsed once here, so bad input stops before any episode.

@@ -83,6 +83,7 @@ TEST(Sweep, ResumeCompletesAnInterruptedSweepWithoutRepeats) {
   std::size_t pos = 0;
   for (int i = 0; i < 3; ++i) pos = complete.find('\n', pos) + 1;
   std::ofstream(cut + "/results.csv") << complete.substr(0, pos) << complete.substr(pos, 10);
+  std::filesystem::copy_file(full + "/sweep_id.txt", cut + "/sweep_id.txt");  // written before any episode runs
   const SweepReport r = runSweep(s, SweepOptions{cut, 2, true, false});
   EXPECT_EQ(r.episodes_skipped, 2u);
   EXPECT_EQ(r.episodes_run, 4u);

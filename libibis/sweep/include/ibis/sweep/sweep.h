@@ -32,11 +32,16 @@ struct Episode {
   std::size_t fault_template{0};           ///< index into SweepSpec::fault_templates
   double onset_s{0.0};
   experiment::RunSpec run;                             ///< name, seed and the faults of this episode
+  std::vector<double> x;                   ///< the inputs of an analytic episode (sweep/analytic.h)
 };
 
 struct SweepSpec {
+  /// The largest sweep ibis expands (checked from the factor sizes, before any episode exists).
+  static constexpr std::size_t kMaxEpisodes = 10'000'000;
   std::string name;
   std::string source_file;
+  std::string design_file;  ///< `design: FILE.csv`, empty without one
+  std::string analytic;     ///< `analytic: KIND` (sweep/analytic.h): no robot, no base experiment
   std::vector<experiment::ExperimentSpec> bases;        ///< the base experiment on each world
   std::vector<std::string> world_names;
   std::vector<std::string> fault_template_names;  ///< e.g. "comm_error", "noise(sigma_m=0.5)"
