@@ -35,5 +35,6 @@ void addCompareCommand(CLI::App& app, Commands& commands);
 void addCalibrateCommand(CLI::App& app, Commands& commands);
 void addReplayCommand(CLI::App& app, Commands& commands);
 void addRawlogCommand(CLI::App& app, Commands& commands);
+void addSensitivityCommand(CLI::App& app, Commands& commands);
 
 }  // namespace ibis::apps
