@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "ibis/control/params.h"
+#include "ibis/core/sensor_registry.h"
 #include "ibis/teleop/teleop_script.h"
 #include "ibis/experiment/experiment_spec.h"
 #include "ibis/sweep/sweep.h"
@@ -37,6 +38,30 @@ std::string validateLabelMap(const io::Node& root, const std::string& path) {
          " bindings (sensor names checked against the robot of a replay)";
 }
 
+/// A sensitivity file (ibis sensitivity, scripts/sensitivity.py): its keys, its base experiment
+/// or analytic kind, and that every factor names a sensor of the robot. Ranges and the rest are
+/// checked by the driver when it runs.
+std::string validateSensitivity(const io::Node& root) {
+  root.allowKeys({"name", "description", "experiment", "analytic", "method", "samples", "sampling_seed", "seed",
+                  "fault", "factors", "outputs", "bootstrap", "confidence", "second_order", "levels"});
+  const std::string method = root.getChoice("method", "sobol", {"sobol", "morris"});
+  if (const auto kind = root.find("analytic")) {
+    if (kind->asString() != "ishigami") kind->fail("unknown analytic kind; known: ishigami");
+    return "sensitivity (" + method + ") of the analytic function " + kind->asString();
+  }
+  const experiment::ExperimentSpec base = experiment::loadExperiment(root.at("experiment").inputFile());
+  const io::Node factors = root.at("factors");
+  factors.expectSequence();
+  const SensorRegistry registry(base.robot.sensors);
+  for (std::size_t i = 0; i < factors.size(); ++i) {
+    factors[i].allowKeys({"sensor", "key", "range", "name"});
+    const std::string sensor = factors[i].at("sensor").asString();
+    if (!registry.find(sensor))
+      factors[i].at("sensor").fail("no sensor '" + sensor + "' on the robot; known: " + registry.namesList());
+  }
+  return "sensitivity (" + method + ") of '" + base.name + "': " + std::to_string(factors.size()) + " factors";
+}
+
 }  // namespace
 
 std::string validateFile(const std::string& path) {
@@ -53,7 +78,8 @@ std::string validateFile(const std::string& path) {
   const io::Node root = io::Node::loadFile(path);
   root.expectMap();
   if (root.has("bindings")) return validateLabelMap(root, path);
-  if (root.has("factors") && root.has("experiment")) {
+  if (root.has("method") || root.has("samples")) return validateSensitivity(root);
+  if ((root.has("factors") || root.has("design") || root.has("analytic")) && (root.has("experiment") || root.has("analytic"))) {
     const sweep::SweepSpec spec = sweep::loadSweep(path);
     return "sweep '" + spec.name + "': " + std::to_string(spec.episodes.size()) + " episodes";
   }
