@@ -12,12 +12,12 @@ namespace {
 using namespace ibis::sweep;
 
 TEST(EmergencyStopRun, CountsTheStandstillUntilTmax) {
-  // An episode of the multi-failure study in which FL and FC fail at 3 s and the robot ends
+  // An episode of the multi-failure study in which FL and the scanner fail at 1 s and the robot ends
   // against an obstacle's bumper contact (found by running the study).
   const SweepSpec sweep = loadSweep(std::string(IBIS_SOURCE_DIR) + "/experiments/paper/multi_failures.yaml");
   const Episode* ep = nullptr;
   for (const Episode& e : sweep.episodes)
-    if (e.failed_sensors == std::vector<std::string>{"FL", "FC"} && e.onset_s == 3.0 && e.run.seed == 1) ep = &e;
+    if (e.failed_sensors == std::vector<std::string>{"FL", "scanner"} && e.onset_s == 1.0 && e.run.seed == 1) ep = &e;
   ASSERT_NE(ep, nullptr);
   const ExperimentSpec& spec = sweep.bases[ep->base];
   const RunResult r = runOne(spec, ep->run, RunOutputs{});
