@@ -77,6 +77,7 @@ void registerCommands(CLI::App& app, Commands& commands) {
   addRunCommand(app, commands);
   addPlanCommand(app, commands);
   addSweepCommand(app, commands);
+  addSensitivityCommand(app, commands);
   addCompareCommand(app, commands);
   addCalibrateCommand(app, commands);
   addReconstructCommand(app, commands);

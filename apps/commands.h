@@ -44,5 +44,6 @@ void addReconstructCommand(CLI::App& app, Commands& commands);
 void addReplayCommand(CLI::App& app, Commands& commands);
 void addRawlogCommand(CLI::App& app, Commands& commands);
 void addDefaultsCommand(CLI::App& app, Commands& commands);
+void addSensitivityCommand(CLI::App& app, Commands& commands);
 
 }  // namespace ibis::apps
