@@ -53,6 +53,38 @@ ClosedLoop::ClosedLoop(const ExperimentSpec& spec, const RunSpec& run, RunResult
   result.controller = spec.baseline.label();
   control_every_ = std::max(1L, std::lround(1.0 / (spec.controller.control_rate_hz * spec.dt_s)));
   max_steps_ = std::lround(spec.t_max_s / spec.dt_s);
+  best_goal_distance_m_ = (spec.start.position() - spec.goal_m).norm();
+}
+
+const char* toString(LoopEnd e) {
+  switch (e) {
+    case LoopEnd::Running: return "running";
+    case LoopEnd::GoalReached: return "goal_reached";
+    case LoopEnd::TimeUp: return "time_up";
+    case LoopEnd::StoppedAtRest: return "stopped_at_rest";
+    case LoopEnd::Fell: return "fell";
+    case LoopEnd::OutOfBounds: return "out_of_bounds";
+    case LoopEnd::Stuck: return "stuck";
+  }
+  return "?";
+}
+
+LoopEnd ClosedLoop::checkRun() {
+  const RunChecks& c = spec_.checks;
+  if (!c.enabled) return LoopEnd::Running;
+  if (sim_->holeFraction() >= c.fall_fraction) return LoopEnd::Fell;
+  if (c.bounds && sim_->outOfBounds()) return LoopEnd::OutOfBounds;
+  if (c.stuck_time_s > 0.0) {
+    // Progress is judged on ground truth: the check is about the robot, not what it believes.
+    const double d = (sim_->truth().X_WB.position() - spec_.goal_m).norm();
+    if (d <= best_goal_distance_m_ - c.stuck_progress_m) {
+      best_goal_distance_m_ = d;
+      best_since_s_ = sim_->time_s();
+    } else if (sim_->time_s() - best_since_s_ >= c.stuck_time_s) {
+      return LoopEnd::Stuck;
+    }
+  }
+  return LoopEnd::Running;
 }
 
 ClosedLoop::~ClosedLoop() = default;
@@ -113,6 +145,8 @@ bool ClosedLoop::step() {
   const bool at_rest = sim_->truth().left_wheel_mps == 0.0 && sim_->truth().right_wheel_mps == 0.0;
   if ((position - spec_.goal_m).norm() <= spec_.controller.goal_reach_tolerance_m) {
     end_ = LoopEnd::GoalReached;
+  } else if (const LoopEnd checked = checkRun(); checked != LoopEnd::Running) {
+    end_ = checked;
   } else if ((emergency_stop_ || controller_at_goal_) && at_rest) {
     // A latched emergency stop (or a goal the controller believes reached while the robot is
     // really short of it) with the robot at rest ends the motion for good: the robot stands

@@ -127,12 +127,23 @@ std::string startFootprintProblem(const world::World& w, const sensors::RobotDes
   return "";
 }
 
+RunChecks parseRunChecks(const io::Node& node) {
+  node.allowKeys({"fall_fraction", "bounds", "stuck_time_s", "stuck_progress_m"});
+  RunChecks c;
+  c.enabled = true;
+  c.fall_fraction = node.getDouble("fall_fraction", c.fall_fraction, 1e-3, 1.0);
+  c.bounds = node.getBool("bounds", c.bounds);
+  c.stuck_time_s = node.getDouble("stuck_time_s", c.stuck_time_s, 0.0, 1e5);
+  c.stuck_progress_m = node.getDouble("stuck_progress_m", c.stuck_progress_m, 0.0, 100.0);
+  return c;
+}
+
 const char* toString(IndexSource s) { return s == IndexSource::Truth ? "truth" : "estimate"; }
 
 ExperimentSpec loadExperiment(const std::string& path) {
   const io::Node root = io::Node::loadFile(path);
   root.allowKeys({"name", "description", "world", "robot", "controller", "start", "goal", "t_max_s", "dt_s",
-                  "failure_t_s", "faults", "localisation", "indices", "operator", "baseline", "reference", "runs"});
+                  "failure_t_s", "faults", "localisation", "indices", "operator", "baseline", "reference", "checks", "runs"});
   ExperimentSpec s;
   s.source_file = path;
   s.name = root.getString("name", std::filesystem::path(path).stem().string());
@@ -199,6 +210,7 @@ ExperimentSpec loadExperiment(const std::string& path) {
   }
 
   if (const auto ref = root.find("reference")) s.reference = parseReference(*ref);
+  if (const auto ch = root.find("checks")) s.checks = parseRunChecks(*ch);
 
   const io::Node runs = root.at("runs");
   runs.expectSequence();

@@ -86,6 +86,11 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
   const Vec2 final_position = spec.index_source == IndexSource::Truth ? loop.truth()->X_WB.position()
                                                                        : loop.estimate().position();
   result.final_goal_distance_m = (final_position - spec.goal_m).norm();
+  result.checks = spec.checks.enabled;
+  result.end = toString(end.why);
+  result.fell = end.why == LoopEnd::Fell;
+  result.out_of_bounds = end.why == LoopEnd::OutOfBounds;
+  result.stuck = end.why == LoopEnd::Stuck;
   if (!outputs.dir.empty()) {
     io::writeFileAtomically(outputs.dir + "/summary.json", summaryJson(result) + "\n");
     io::writeFileAtomically(outputs.dir + "/provenance.json", provenanceJson(spec, run, outputs.command_line) + "\n");
@@ -117,6 +122,12 @@ std::string summaryJson(const RunResult& r) {
   j["behaviour_time_s"] = r.behaviour_time_s;
   j["mode_time_s"] = r.mode_time_s;
   j["control_steps"] = r.control_steps;
+  if (r.checks) {
+    j["end"] = r.end;
+    j["fell"] = r.fell;
+    j["out_of_bounds"] = r.out_of_bounds;
+    j["stuck"] = r.stuck;
+  }
   if (r.controller.rfind("path_tracker", 0) == 0) {
     j["plan_found"] = r.plan_found;
     j["plan_length_m"] = finiteOrNull(r.plan_length_m);

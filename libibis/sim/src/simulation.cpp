@@ -43,4 +43,16 @@ double Simulation::clearance_m(double search_radius_m) const {
   return contact_.clearance(platform_.state().X_WB, footprint_, search_radius_m);
 }
 
+double Simulation::holeFraction() const { return contact_.holeFraction(platform_.state().X_WB, footprint_); }
+
+bool Simulation::outOfBounds() const {
+  const Pose2& X = platform_.state().X_WB;
+  for (const double sx : {-0.5, 0.5})
+    for (const double sy : {-0.5, 0.5})
+      if (!world_.bounds.contains(
+              X.transformPoint(Vec2(footprint_.x_offset_m + sx * footprint_.length_m, sy * footprint_.width_m))))
+        return true;
+  return false;
+}
+
 }  // namespace ibis::sim

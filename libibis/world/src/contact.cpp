@@ -150,6 +150,34 @@ bool ContactChecker::inContact(const Pose2& X_WB, const Footprint& fp) const {
   return any;
 }
 
+double ContactChecker::holeFraction(const Pose2& X_WB, const Footprint& fp) const {
+  if (world_.holes.empty()) return 0.0;
+  const detail::OrientedRect r = footprintRect(X_WB, fp);
+  double ex, ey;
+  detail::rectAabbHalf(r, ex, ey);
+  std::vector<std::uint32_t> holes;
+  forFootprintCells(r.cx, r.cy, ex, ey, [&](std::uint32_t id) {
+    if (grid_->kind(id) == Kind::Hole) holes.push_back(grid_->indexOf(id));
+  });
+  if (holes.empty()) return 0.0;
+  // Sample points at the centres of a kHoleSamplesX x kHoleSamplesY grid of equal cells; a point
+  // over several overlapping pits counts once.
+  int over = 0;
+  for (int i = 0; i < kHoleSamplesX; ++i) {
+    const double lx = (-0.5 + (i + 0.5) / kHoleSamplesX) * 2.0 * r.hx;
+    for (int j = 0; j < kHoleSamplesY; ++j) {
+      const double ly = (-0.5 + (j + 0.5) / kHoleSamplesY) * 2.0 * r.hy;
+      const double px = r.cx + r.c * lx - r.s * ly, py = r.cy + r.s * lx + r.c * ly;
+      for (const std::uint32_t h : holes)
+        if (detail::pointInRect(holeRect(world_.holes[h]), px, py)) {
+          ++over;
+          break;
+        }
+    }
+  }
+  return static_cast<double>(over) / (kHoleSamplesX * kHoleSamplesY);
+}
+
 double ContactChecker::clearance(const Pose2& X_WB, const Footprint& fp, double search_radius_m) const {
   const detail::OrientedRect r = footprintRect(X_WB, fp);
   double best = search_radius_m;

@@ -59,7 +59,9 @@ class LoopView {
 };
 
 /// Why a run ended.
-enum class LoopEnd { Running, GoalReached, TimeUp, StoppedAtRest };
+/// Fell, OutOfBounds and Stuck come from the experiment's RunChecks (none without `checks:`).
+enum class LoopEnd { Running, GoalReached, TimeUp, StoppedAtRest, Fell, OutOfBounds, Stuck };
+[[nodiscard]] const char* toString(LoopEnd e);
 
 /// How a run ended: why, after how many of its physics steps.
 struct LoopEndInfo {
@@ -125,6 +127,8 @@ class ClosedLoop final : public LoopView {
   struct Parts;
   void controlStep(double t_s);
   void updateLocalisation();
+  /// The RunChecks verdict after a physics step (Running: none applies).
+  LoopEnd checkRun();
 
   const ExperimentSpec& spec_;
   RunResult& result_;
@@ -138,6 +142,8 @@ class ClosedLoop final : public LoopView {
   bool ideal_localisation_{false};
   long control_every_{1};
   long max_steps_{0};
+  double best_goal_distance_m_{0.0};  ///< RunChecks stuck rule: best ground-truth goal distance ...
+  double best_since_s_{0.0};          ///< ... and when it last improved by stuck_progress_m
   long k_{0};
   bool emergency_stop_{false};  ///< the controller latched an emergency stop
   bool controller_at_goal_{false};  ///< the controller latched GoalReached (by its own estimate)

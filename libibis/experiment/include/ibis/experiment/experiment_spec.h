@@ -16,6 +16,7 @@
 ///   baseline: {type: path_tracker, planner: optimum}   # optional: drive a baseline instead of IBIS
 ///   operator: {start_mode: semiautonomy, model: script, teleop_file: drive.csv, abort_t_s: 60}   # all optional
 ///   reference: {source: "Table 1", E_m2s: 8533, S_mps: 0.284, s_m: 28.2, T_s: 38.8, vmax_mps: 1.34, vmean_mps: 0.726}
+///   checks: {fall_fraction: 0.25, bounds: true, stuck_time_s: 30, stuck_progress_m: 0.25}   # optional (RunChecks)
 ///   runs: [{name: sim1, seed: 1, reference: {...}}]    # a run may carry its own reference
 #include <cstdint>
 #include <map>
@@ -25,6 +26,7 @@
 
 #include "ibis/control/params.h"
 #include "ibis/faults/fault_spec.h"
+#include "ibis/io/yaml.h"
 #include "ibis/localisation/gps_ins_ekf.h"
 #include "ibis/teleop/operator_model.h"
 #include "ibis/sensors/robot_file.h"
@@ -75,6 +77,22 @@ struct BaselineSpec {
 enum class IndexSource { Estimate, Truth };
 [[nodiscard]] const char* toString(IndexSource s);
 
+/// Run-ending physics checks (`checks:`). Without the key none is made (the shipped experiments
+/// predate them and keep their results and summary.json bytes); with it, every field has the
+/// default below and summary.json gains the keys end, fell, out_of_bounds and stuck.
+///  - fall: the share of the footprint over holes reaches fall_fraction (0 < f <= 1): the robot
+///    tips into the pit; the run ends, not reached.
+///  - bounds: a footprint corner leaves the world's bounds: the run ends as a failure.
+///  - stuck: the ground-truth distance to the goal has not improved by stuck_progress_m on its best
+///    for stuck_time_s (0 = never): the run ends as "stuck" instead of idling to Tmax.
+struct RunChecks {
+  bool enabled{false};
+  double fall_fraction{0.25};
+  bool bounds{true};
+  double stuck_time_s{30.0};
+  double stuck_progress_m{0.25};
+};
+
 struct ExperimentSpec {
   std::string name;
   std::string source_file;
@@ -94,8 +112,12 @@ struct ExperimentSpec {
   IndexSource index_source{IndexSource::Estimate};  ///< `indices: {source: estimate | truth}`
   BaselineSpec baseline;
   std::optional<ReferenceIndices> reference;
+  RunChecks checks;
   std::vector<RunSpec> runs;
 };
+
+/// Parses a `checks:` map (RunChecks; enabled = true).
+[[nodiscard]] RunChecks parseRunChecks(const io::Node& node);
 
 /// Limits of an experiment beyond the per-key ranges (README "Robustness").
 struct ExperimentLimits {

@@ -49,6 +49,12 @@ struct RunResult {
   std::string handover_reason;
   double teleop_distance_m{0.0};     ///< ground-truth distance driven under teleoperation
   double teleop_time_s{0.0};
+  /// RunChecks (summary.json keys only when the experiment has `checks:`).
+  bool checks{false};
+  std::string end;  ///< how the run ended: goal_reached, time_up, stopped_at_rest, fell, out_of_bounds, stuck
+  bool fell{false};
+  bool out_of_bounds{false};
+  bool stuck{false};
 };
 
 /// Runs one run of `spec`. Deterministic: the same (spec, run) gives the same bytes in every file.

@@ -35,6 +35,10 @@ class Simulation {
   [[nodiscard]] bool inContact() const { return in_contact_; }
   /// Exact 2D clearance from the body to the nearest obstacle now.
   [[nodiscard]] double clearance_m(double search_radius_m = 20.0) const;
+  /// Share of the footprint's area over holes now (0..1; world::ContactChecker::holeFraction).
+  [[nodiscard]] double holeFraction() const;
+  /// True when a corner of the footprint lies outside the world's bounds now.
+  [[nodiscard]] bool outOfBounds() const;
   [[nodiscard]] const world::World& world() const { return world_; }
   [[nodiscard]] const sensors::RobotDescription& robot() const { return robot_; }
   [[nodiscard]] const sensors::SensorSuite& suite() const { return suite_; }

@@ -30,6 +30,12 @@ class ContactChecker {
   /// Smallest 2D distance from the footprint to any obstacle that it could hit (0 when in contact),
   /// searched up to `search_radius_m` (returns search_radius_m when nothing is closer).
   [[nodiscard]] double clearance(const Pose2& X_WB, const Footprint& fp, double search_radius_m = 20.0) const;
+  /// Share of the footprint's area (0..1) that lies over holes, estimated on a regular grid of
+  /// kHoleSamplesX x kHoleSamplesY points over the rectangle (exact for axis-aligned pits whose
+  /// edges fall between sample rows; within 1/kHoleSamplesX otherwise).
+  [[nodiscard]] double holeFraction(const Pose2& X_WB, const Footprint& fp) const;
+  static constexpr int kHoleSamplesX = 26;
+  static constexpr int kHoleSamplesY = 17;
 
  private:
   /// Calls f(id) once for every obstacle (either layer) registered in cells [ix0..ix1] x [iy0..iy1].
