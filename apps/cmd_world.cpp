@@ -1,4 +1,5 @@
 // ibis world export WORLD --octomap FILE.bt [--scene FILE.3Dscene]
+// ibis world generate KIND --seed N [--difficulty D] --out W.yaml
 #include <filesystem>
 #include <iostream>
 
@@ -7,12 +8,51 @@
 #include "ibis/interop/scene.h"
 #include "ibis/io/files.h"
 #include "ibis/world/world.h"
+#include "ibis/worldgen/generator.h"
 
 namespace ibis::apps {
+
+namespace {
+
+void addGenerateCommand(CLI::App& world_cmd, Commands& commands) {
+  auto* cmd = world_cmd.add_subcommand("generate", "Generate a world of a kind, solvable for the robot's footprint, with its difficulty metrics (docs/worlds.md)");
+  struct Args {
+    std::string kind, out;
+    std::uint64_t seed{1};
+    double difficulty{0.5};
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("kind", a->kind, "World kind")->required()->check(CLI::IsMember(worldgen::kinds()));
+  cmd->add_option("--seed", a->seed, "Seed (the same kind, seed and difficulty give the same file)")
+      ->required()->check(unsignedInteger());
+  cmd->add_option("--difficulty", a->difficulty, "Difficulty in [0, 1]")->check(decimal())->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_option("--out", a->out, "Output world file (.yaml)")->required();
+  cmd->callback([a, &commands] {
+    commands.selected = [a] {
+      worldgen::GenerateOptions o;
+      o.kind = a->kind;
+      o.seed = a->seed;
+      o.difficulty = a->difficulty;
+      const world::World w = worldgen::generate(o);
+      const std::string dir = std::filesystem::path(a->out).parent_path().string();
+      if (!dir.empty()) io::createDirectories(dir);
+      io::writeFileAtomically(a->out, worldgen::worldYaml(w));
+      const auto& g = w.generated;
+      std::cout << "wrote " << a->out << ": " << w.obstacleCount() << " obstacles, optimum " << g.optimum_length_m
+                << " m (ratio " << g.path_ratio << "), min clearance " << g.min_clearance_m << " m, dispersion "
+                << g.dispersion << ", turns " << g.turns << (g.attempt > 0 ? ", attempt " + std::to_string(g.attempt) : "")
+                << "\n";
+      return 0;
+    };
+  });
+}
+
+}  // namespace
 
 void addWorldCommand(CLI::App& app, Commands& commands) {
   auto* world_cmd = app.add_subcommand("world", "World tools");
   world_cmd->require_subcommand(1);
+  addGenerateCommand(*world_cmd, commands);
   auto* cmd = world_cmd->add_subcommand("export", "Export a world as an OctoMap (.bt, readable by octomap-tools/octovis) and/or an MRPT 3D scene (.3Dscene)");
   struct Args {
     std::string world, octomap, scene;

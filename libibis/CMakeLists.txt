@@ -17,6 +17,7 @@
 #   teleop        teleoperation: scripted commands and operator models
 #   localisation  GPS/INS EKF, GPS integrity monitor, localisation metrics
 #   planning      reference paths (the only OMPL user)
+#   worldgen      generated worlds of nine kinds, solvable by the exact planner, with difficulty metrics
 #   metrics       the study's quality indices
 #   navigation    the IBIS controller and the baselines as MRPT navigators
 #   interop       MRPT observations, rawlogs, 3D scenes, OctoMap export
@@ -54,6 +55,7 @@ ibis_module(faults PUBLIC ibis_core PRIVATE ibis_sensors ibis_io)
 ibis_module(localisation PUBLIC ibis_core ibis_robot PRIVATE ibis_sensors ibis_io mrpt::bayes mrpt::topography)
 ibis_module(planning PUBLIC ibis_world PRIVATE ${OMPL_LIBRARIES} ibis_io)
 target_include_directories(ibis_planning PRIVATE ${OMPL_INCLUDE_DIRS})
+ibis_module(worldgen PUBLIC ibis_world PRIVATE ibis_planning ibis_io)
 ibis_module(metrics PUBLIC ibis_core)
 ibis_module(navigation PUBLIC ibis_control ibis_robot mrpt::nav
                        PRIVATE ibis_sensors ibis_io mrpt::kinematics mrpt::maps)
@@ -65,7 +67,7 @@ ibis_module(experiment PUBLIC ibis_sim ibis_control ibis_teleop ibis_metrics ibi
                               ibis_planning ibis_navigation ibis_interop
                        PRIVATE ibis_io mrpt::nav mrpt::io mrpt::maps mrpt::kinematics)
 target_compile_definitions(ibis_experiment PRIVATE IBIS_VERSION="${PROJECT_VERSION}" IBIS_GIT_REVISION="${IBIS_GIT_REVISION}")
-ibis_module(sweep PUBLIC ibis_experiment PRIVATE ibis_io)
+ibis_module(sweep PUBLIC ibis_experiment PRIVATE ibis_worldgen ibis_io)
 ibis_module(calibration PUBLIC ibis_experiment PRIVATE ibis_io Ceres::ceres)
 find_package(ZLIB REQUIRED)
 ibis_module(replay PUBLIC ibis_experiment

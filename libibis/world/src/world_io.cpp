@@ -19,6 +19,9 @@
 //         # rectangular pit cut into the ground
 //     - {type: overhang, name: bar, x_m: 12, y_m: 0, length_m: 1, width_m: 3, yaw_deg: 0, z_min_m: 0.7, height_m: 0.3}
 //         # a floating box: z_min_m is required and must be > 0 (stored as a Box with z_min_m > 0)
+//   generated: {kind: field, seed: 3, difficulty: 0.5, attempt: 0, optimum_length_m: ..., straight_line_m: ...,
+//               path_ratio: ..., min_clearance_m: ..., mean_clearance_m: ..., dispersion: ..., turns: 2}
+//         # optional: written by `ibis world generate` (the recipe and the difficulty metrics, GeneratedInfo)
 //   Sizes, radius, height and depth must be > 0. yaw_deg defaults to 0. name defaults to
 //   "<type><index>" (index in the obstacles list) and must be unique.
 #include <cmath>
@@ -121,11 +124,30 @@ void readObstacle(const io::Node& o, std::size_t index, World& w, std::map<std::
   w.boxes.push_back(b);
 }
 
+GeneratedInfo readGenerated(const io::Node& g) {
+  g.allowKeys({"kind", "seed", "difficulty", "attempt", "optimum_length_m", "straight_line_m", "path_ratio",
+               "min_clearance_m", "mean_clearance_m", "dispersion", "turns"});
+  GeneratedInfo info;
+  info.present = true;
+  info.kind = g.at("kind").asString();
+  info.seed = static_cast<std::uint64_t>(g.getInt("seed", 0, 0));
+  info.difficulty = g.getDouble("difficulty", 0.0, 0.0, 1.0);
+  info.attempt = static_cast<int>(g.getInt("attempt", 0, 0, 1000000));
+  info.optimum_length_m = g.getDouble("optimum_length_m", 0.0, 0.0);
+  info.straight_line_m = g.getDouble("straight_line_m", 0.0, 0.0);
+  info.path_ratio = g.getDouble("path_ratio", 1.0, 0.0);
+  info.min_clearance_m = g.getDouble("min_clearance_m", 0.0, 0.0);
+  info.mean_clearance_m = g.getDouble("mean_clearance_m", 0.0, 0.0);
+  info.dispersion = g.getDouble("dispersion", 0.0, 0.0);
+  info.turns = static_cast<int>(g.getInt("turns", 0, 0, 1000000));
+  return info;
+}
+
 }  // namespace
 
 World loadWorld(const std::string& path) {
   const io::Node root = io::Node::loadFile(path);
-  root.allowKeys({"name", "bounds", "ground_z_m", "origin", "start", "goal", "obstacles"});
+  root.allowKeys({"name", "bounds", "ground_z_m", "origin", "start", "goal", "obstacles", "generated"});
   World w;
   w.source_file = path;
   w.name = root.at("name").asString();
@@ -165,6 +187,8 @@ World loadWorld(const std::string& path) {
     std::map<std::string, std::string> names;
     for (std::size_t i = 0; i < obs->size(); ++i) readObstacle((*obs)[i], i, w, names);
   }
+
+  if (const auto g = root.find("generated")) w.generated = readGenerated(*g);
 
   const Vec2 start = w.start.position();
   if (!w.bounds.contains(start))

@@ -6,6 +6,7 @@
 ///  - Cylinder: a vertical cylinder.
 ///  - Hole: a rectangular pit (ditch) cut into the ground, depth_m deep: a concave obstacle that
 ///    down-tilted rangefinders see as "longer than flat ground" and that the robot must not enter.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,23 @@ struct Bounds {
 };
 
 
+/// What `ibis world generate` records in a world it made (`generated:` key; worldgen module):
+/// the recipe, which regenerates the file bit for bit, and the difficulty metrics.
+struct GeneratedInfo {
+  bool present{false};
+  std::string kind;
+  std::uint64_t seed{0};
+  double difficulty{0.0};  ///< 0 (easy) .. 1 (hard)
+  int attempt{0};          ///< derived seeds tried before a solvable layout (0: the first)
+  double optimum_length_m{0.0};   ///< exact shortest path for the footprint's disc
+  double straight_line_m{0.0};    ///< start-goal distance
+  double path_ratio{1.0};         ///< optimum_length_m / straight_line_m
+  double min_clearance_m{0.0};    ///< smallest distance from the optimum's points to an obstacle
+  double mean_clearance_m{0.0};   ///< ... its mean along the path
+  double dispersion{0.0};         ///< free/occupied switches per ray around the start-goal midpoint
+  int turns{0};                   ///< bends of the optimum (heading changes of >= 15 deg)
+};
+
 struct World {
   std::string name;
   std::string source_file;  ///< the file it was loaded from (for messages and provenance)
@@ -60,6 +78,7 @@ struct World {
   /// Default scenario of the world (an experiment may override both).
   Pose2 start;
   Vec2 goal_m{10.0, 0.0};
+  GeneratedInfo generated;
 
   [[nodiscard]] std::size_t obstacleCount() const { return boxes.size() + cylinders.size() + holes.size(); }
 };
