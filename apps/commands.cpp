@@ -60,6 +60,7 @@ void registerCommands(CLI::App& app, Commands& commands) {
   addRunCommand(app, commands);
   addPlanCommand(app, commands);
   addSweepCommand(app, commands);
+  addSuiteCommand(app, commands);
   addCompareCommand(app, commands);
   addCalibrateCommand(app, commands);
   addReplayCommand(app, commands);

@@ -31,6 +31,7 @@ void addDriveCommand(CLI::App& app, Commands& commands);
 void addRunCommand(CLI::App& app, Commands& commands);
 void addPlanCommand(CLI::App& app, Commands& commands);
 void addSweepCommand(CLI::App& app, Commands& commands);
+void addSuiteCommand(CLI::App& app, Commands& commands);
 void addCompareCommand(CLI::App& app, Commands& commands);
 void addCalibrateCommand(CLI::App& app, Commands& commands);
 void addReplayCommand(CLI::App& app, Commands& commands);

@@ -7,6 +7,7 @@
 #include "ibis/control/speed.h"
 #include "ibis/control/sub_behaviour.h"
 #include "ibis/control/vfh.h"
+#include "sub_behaviours_robust.h"
 
 namespace ibis::control {
 namespace {
@@ -105,6 +106,7 @@ SubBehaviourRegistry& SubBehaviourRegistry::instance() {
             factoryOf<StudyVfh>());
     reg.add(Slot::Braitenberg, "study", "Braitenberg 3b explorer (crossed inhibition) on geometry-classified readings",
             factoryOf<StudyBraitenberg>());
+    registerRobustVariants(reg);  // sub_behaviours_robust.cpp
     return reg;
   }();
   return r;

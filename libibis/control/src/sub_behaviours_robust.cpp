@@ -1,0 +1,108 @@
+// Robust sub-behaviour variants (docs/worlds.md "The robust controller"), chosen by name in a
+// controller file (`sub_behaviours:`; experiments/controllers/robust.yaml). The "study" variants
+// stay the default: the paper experiments do not change.
+//
+//  - Heading-aware speed (speed, vfh and braitenberg "heading_aware"): the forward speed each of
+//    the three speed-carrying sub-behaviours adds is scaled by
+//        f = clip((cos err - cos 60 deg) / (1 - cos 60 deg), 0, 1),  err = target direction - heading,
+//    so with the target more than 60 deg off the heading the robot turns on the spot (sub-behaviour
+//    1 alone), instead of driving on at full speed while turning at full rate (the study's law
+//    ignores the heading error, and the VFH clamps its target to the edge of its 90 deg span).
+//  - Corridor entry (braitenberg "heading_aware"): the crossed inhibition must not drive both
+//    wheels backwards while the path corridor ahead is clear (the nearest obstacle in it beyond the
+//    stop distance): in a passage wider than the robot the door jambs seen by the front-side
+//    rangefinders make it brake into reverse and circle outside. Both wheels are raised together
+//    until the faster one is at 0, which keeps the turn and drops the reversing.
+#include <algorithm>
+#include <cmath>
+
+#include "ibis/control/braitenberg.h"
+#include "ibis/control/speed.h"
+#include "ibis/control/sub_behaviour.h"
+#include "ibis/control/vfh.h"
+#include "sub_behaviours_robust.h"
+
+namespace ibis::control {
+namespace {
+
+constexpr double kTurnOnSpotAngle_rad = 60.0 * kPi / 180.0;
+
+/// The heading-aware factor f of the target direction (relative to the heading).
+double headingFactor(double target_rad) {
+  const double c0 = std::cos(kTurnOnSpotAngle_rad);
+  return std::clamp((std::cos(target_rad) - c0) / (1.0 - c0), 0.0, 1.0);
+}
+
+class HeadingAwareSpeed final : public SubBehaviour {
+ public:
+  explicit HeadingAwareSpeed(const SubBehaviourResources& r) : params_(r.params), build_(r.build) {}
+  void prepare(StepContext& ctx) override {
+    // V itself as the study's law computes it (the WaterTank and the other slots read it).
+    const SpeedParams& sp = params_.speed;
+    ctx.nearest_obstacle_m = nearestInCorridor(ctx.points.data(), ctx.points.size(), sp.corridor_half_width_m);
+    const double c_near =
+        nearestClearance(ctx.points.data(), ctx.n_vfh, build_.body.halfLength_m(), build_.body.halfWidth_m());
+    ctx.speed_mps = speedLaw(ctx.goal_distance_m, ctx.nearest_obstacle_m, c_near, ctx.v_cap_mps, sp);
+  }
+  WheelSpeeds wheels(const StepContext& ctx, ControllerOutput&) override {
+    return speedWheels(ctx.speed_mps * headingFactor(ctx.target_rad), params_.speed);
+  }
+
+ private:
+  const ControllerParams& params_;
+  const SensorSuiteSpec& build_;
+};
+
+class HeadingAwareVfh final : public SubBehaviour {
+ public:
+  explicit HeadingAwareVfh(const SubBehaviourResources& r) : params_(r.params), vfh_(r.vfh) {}
+  WheelSpeeds wheels(const StepContext& ctx, ControllerOutput& out) override {
+    if (!ctx.scanner_ok) return {};
+    const VfhResult& r = vfh_.updatePoints(ctx.points.data(), ctx.n_vfh, ctx.target_rad, ctx.input.X_WB_estimate.yaw_rad);
+    out.vfh_direction_rad = r.direction_rad;
+    out.vfh_blocked = r.blocked;
+    return vfhWheels(r, ctx.avoidSpeed_mps(params_.speed) * headingFactor(ctx.target_rad), ctx.track_eff_m);
+  }
+
+ private:
+  const ControllerParams& params_;
+  Vfh& vfh_;
+};
+
+class HeadingAwareBraitenberg final : public SubBehaviour {
+ public:
+  explicit HeadingAwareBraitenberg(const SubBehaviourResources& r) : params_(r.params), braitenberg_(r.braitenberg) {}
+  WheelSpeeds wheels(const StepContext& ctx, ControllerOutput&) override {
+    WheelSpeeds u = braitenberg_.wheels(ctx.avoidSpeed_mps(params_.speed) * headingFactor(ctx.target_rad)).u;
+    const bool corridor_clear = ctx.nearest_obstacle_m > params_.speed.obstacle_stop_distance_m;
+    if (corridor_clear && u.left_mps < 0.0 && u.right_mps < 0.0) {
+      const double lift = -std::max(u.left_mps, u.right_mps);
+      u.left_mps += lift;
+      u.right_mps += lift;
+    }
+    return u;
+  }
+
+ private:
+  const ControllerParams& params_;
+  Braitenberg& braitenberg_;
+};
+
+template <class T>
+SubBehaviourFactory factoryOf() {
+  return [](const SubBehaviourResources& r) { return std::make_unique<T>(r); };
+}
+
+}  // namespace
+
+void registerRobustVariants(SubBehaviourRegistry& reg) {
+  reg.add(Slot::Speed, "heading_aware", "study V; its forward share scaled to 0 as the target goes 60 deg off the heading",
+          factoryOf<HeadingAwareSpeed>());
+  reg.add(Slot::Vfh, "heading_aware", "study VFH+; forward share scaled to 0 as the target goes 60 deg off the heading",
+          factoryOf<HeadingAwareVfh>());
+  reg.add(Slot::Braitenberg, "heading_aware",
+          "study map; forward share heading-aware, never both wheels backwards while the path corridor is clear",
+          factoryOf<HeadingAwareBraitenberg>());
+}
+
+}  // namespace ibis::control
