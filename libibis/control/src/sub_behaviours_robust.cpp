@@ -8,6 +8,8 @@
 //    so with the target more than 60 deg off the heading the robot turns on the spot (sub-behaviour
 //    1 alone), instead of driving on at full speed while turning at full rate (the study's law
 //    ignores the heading error, and the VFH clamps its target to the edge of its 90 deg span).
+//    Only while every obstacle point is at least 0.6 m from the footprint: a turn on the spot
+//    sweeps the corners out to the half-diagonal, and beside a wall it hits the bumpers.
 //  - Corridor entry (braitenberg "heading_aware"): the crossed inhibition must not drive both
 //    wheels backwards while the path corridor ahead is clear (the nearest obstacle in it beyond the
 //    stop distance): in a passage wider than the robot the door jambs seen by the front-side
@@ -26,11 +28,17 @@ namespace ibis::control {
 namespace {
 
 constexpr double kTurnOnSpotAngle_rad = 60.0 * kPi / 180.0;
+/// Turning on the spot sweeps the body's corners out to its half-diagonal: only with this much
+/// footprint clearance to every obstacle point (seen or remembered); closer, the study's law.
+constexpr double kSpinClearance_m = 0.6;
 
 /// The heading-aware factor f of the target direction (relative to the heading).
-double headingFactor(double target_rad) {
+double headingFactor(const StepContext& ctx, const SensorSuiteSpec& build) {
+  const double c_near = nearestClearance(ctx.points.data(), ctx.points.size(), build.body.halfLength_m(),
+                                         build.body.halfWidth_m());
+  if (c_near < kSpinClearance_m) return 1.0;
   const double c0 = std::cos(kTurnOnSpotAngle_rad);
-  return std::clamp((std::cos(target_rad) - c0) / (1.0 - c0), 0.0, 1.0);
+  return std::clamp((std::cos(ctx.target_rad) - c0) / (1.0 - c0), 0.0, 1.0);
 }
 
 class HeadingAwareSpeed final : public SubBehaviour {
@@ -45,7 +53,7 @@ class HeadingAwareSpeed final : public SubBehaviour {
     ctx.speed_mps = speedLaw(ctx.goal_distance_m, ctx.nearest_obstacle_m, c_near, ctx.v_cap_mps, sp);
   }
   WheelSpeeds wheels(const StepContext& ctx, ControllerOutput&) override {
-    return speedWheels(ctx.speed_mps * headingFactor(ctx.target_rad), params_.speed);
+    return speedWheels(ctx.speed_mps * headingFactor(ctx, build_), params_.speed);
   }
 
  private:
@@ -55,25 +63,27 @@ class HeadingAwareSpeed final : public SubBehaviour {
 
 class HeadingAwareVfh final : public SubBehaviour {
  public:
-  explicit HeadingAwareVfh(const SubBehaviourResources& r) : params_(r.params), vfh_(r.vfh) {}
+  explicit HeadingAwareVfh(const SubBehaviourResources& r) : params_(r.params), build_(r.build), vfh_(r.vfh) {}
   WheelSpeeds wheels(const StepContext& ctx, ControllerOutput& out) override {
     if (!ctx.scanner_ok) return {};
     const VfhResult& r = vfh_.updatePoints(ctx.points.data(), ctx.n_vfh, ctx.target_rad, ctx.input.X_WB_estimate.yaw_rad);
     out.vfh_direction_rad = r.direction_rad;
     out.vfh_blocked = r.blocked;
-    return vfhWheels(r, ctx.avoidSpeed_mps(params_.speed) * headingFactor(ctx.target_rad), ctx.track_eff_m);
+    return vfhWheels(r, ctx.avoidSpeed_mps(params_.speed) * headingFactor(ctx, build_), ctx.track_eff_m);
   }
 
  private:
   const ControllerParams& params_;
+  const SensorSuiteSpec& build_;
   Vfh& vfh_;
 };
 
 class HeadingAwareBraitenberg final : public SubBehaviour {
  public:
-  explicit HeadingAwareBraitenberg(const SubBehaviourResources& r) : params_(r.params), braitenberg_(r.braitenberg) {}
+  explicit HeadingAwareBraitenberg(const SubBehaviourResources& r)
+      : params_(r.params), build_(r.build), braitenberg_(r.braitenberg) {}
   WheelSpeeds wheels(const StepContext& ctx, ControllerOutput&) override {
-    WheelSpeeds u = braitenberg_.wheels(ctx.avoidSpeed_mps(params_.speed) * headingFactor(ctx.target_rad)).u;
+    WheelSpeeds u = braitenberg_.wheels(ctx.avoidSpeed_mps(params_.speed) * headingFactor(ctx, build_)).u;
     const bool corridor_clear = ctx.nearest_obstacle_m > params_.speed.obstacle_stop_distance_m;
     if (corridor_clear && u.left_mps < 0.0 && u.right_mps < 0.0) {
       const double lift = -std::max(u.left_mps, u.right_mps);
@@ -85,6 +95,7 @@ class HeadingAwareBraitenberg final : public SubBehaviour {
 
  private:
   const ControllerParams& params_;
+  const SensorSuiteSpec& build_;
   Braitenberg& braitenberg_;
 };
 
