@@ -1,6 +1,6 @@
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(ibis ${app_srcs})
-target_link_libraries(ibis PRIVATE ibis_experiment ibis_sweep ibis_calibration ibis_inputs ibis_replay ibis_planning ibis_interop ibis_io)
+target_link_libraries(ibis PRIVATE ibis_experiment ibis_sweep ibis_calibration ibis_inputs ibis_replay ibis_planning ibis_interop ibis_worldgen ibis_io)
 target_compile_options(ibis PRIVATE -Wall -Wextra)
 # ibis sensitivity runs scripts/sensitivity.py of the source tree (with its .venv)
 set_source_files_properties(cmd_sensitivity.cpp PROPERTIES COMPILE_DEFINITIONS IBIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

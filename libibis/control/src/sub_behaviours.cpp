@@ -7,6 +7,7 @@
 #include "ibis/control/speed.h"
 #include "ibis/control/sub_behaviour.h"
 #include "ibis/control/vfh.h"
+#include "sub_behaviours_robust.h"
 #include "sub_behaviours_readings.h"
 
 namespace ibis::control {
@@ -106,6 +107,7 @@ SubBehaviourRegistry& SubBehaviourRegistry::instance() {
             factoryOf<StudyVfh>());
     reg.add(Slot::Braitenberg, "study", "Braitenberg 3b explorer (crossed inhibition) on geometry-classified readings",
             factoryOf<StudyBraitenberg>());
+    registerRobustVariants(reg);  // sub_behaviours_robust.cpp
     addReadingVariants(reg);  // the candidate readings of docs/readings.md
     return reg;
   }();
