@@ -98,3 +98,6 @@ sub_behaviours:  # the registered variant in each sub-behaviour slot (study: the
   speed: study  # variant of sub-behaviour 2
   vfh: study  # variant of sub-behaviour 3
   braitenberg: study  # variant of sub-behaviour 4
+readings:  # parameters of the candidate readings of the study's unpublished laws (docs/readings.md)
+  failure_speed_factor: 0.5  # speed variants failure_cap(_rf): V times this while a failure is detected; in [0, 1]
+  failed_proximity: 1  # Braitenberg variant failed_max_proximity: the proximity a failed rangefinder reads as; in [0, 1]

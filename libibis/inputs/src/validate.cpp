@@ -84,7 +84,7 @@ std::string validateFile(const std::string& path) {
     const sweep::SweepSpec spec = sweep::loadSweep(path);
     return "sweep '" + spec.name + "': " + std::to_string(spec.episodes.size()) + " episodes";
   }
-  if (root.has("readings")) {
+  if (root.has("readings") && root.at("readings").isSequence()) {  // a controller file's `readings:` is a map
     // A readings file is checked against the experiment it names (ibis reconstruct takes its own).
     if (!root.has("experiment")) root.fail("a readings file needs `experiment:` to be validated on its own");
     const experiment::ExperimentSpec spec = experiment::loadExperiment(root.at("experiment").inputFile());

@@ -1,6 +1,7 @@
 // ibis suite: loading the suite and conditions files, generating the worlds, running the episodes
 // through the executor, suite.csv (sweep/suite.h).
 #include "ibis/sweep/suite.h"
+#include "ibis/sweep/sweep.h"
 
 #include <unistd.h>
 
@@ -32,25 +33,6 @@ void checkName(const io::Node& n, const std::string& name) {
       n.fail("'" + format::printable(name) + "': use letters, digits, _ + - . only");
 }
 
-std::vector<std::uint64_t> seedList(const io::Node& n) {
-  std::vector<std::uint64_t> seeds;
-  if (n.isSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      const long long s = n[i].asInt();
-      if (s < 0) n[i].fail("seeds must be >= 0");
-      seeds.push_back(static_cast<std::uint64_t>(s));
-    }
-  } else {
-    n.allowKeys({"from", "to"});
-    const long long from = n.getInt("from", 1, 0), to = n.getInt("to", from, 0);
-    if (to < from) n.fail("'to' must be >= 'from'");
-    if (to - from >= 100000) n.fail("at most 100000 seeds");
-    for (long long s = from; s <= to; ++s) seeds.push_back(static_cast<std::uint64_t>(s));
-  }
-  if (seeds.empty()) n.fail("the seeds expand to nothing");
-  return seeds;
-}
-
 std::string kindOf(const io::Node& n) {
   const std::string k = n.asString();
   for (const std::string& known : worldgen::kinds())
@@ -77,7 +59,7 @@ void readWorlds(const io::Node& root, SuiteSpec& s) {
     }
     const io::Node d = g->at("difficulties");
     d.expectSequence();
-    const std::vector<std::uint64_t> seeds = seedList(g->at("seeds"));
+    const std::vector<std::uint64_t> seeds = expandSeeds(g->at("seeds"), 100000);
     for (const std::string& kind : kinds)
       for (std::size_t i = 0; i < d.size(); ++i)
         for (const std::uint64_t seed : seeds) s.worlds.push_back(SuiteWorldSpec{kind, seed, difficultyOf(d[i])});

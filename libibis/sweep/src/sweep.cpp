@@ -80,25 +80,6 @@ std::vector<std::vector<std::string>> expandFailureSets(const io::Node& f,
   return sets;
 }
 
-std::vector<std::uint64_t> expandSeeds(const io::Node& n) {
-  std::vector<std::uint64_t> seeds;
-  if (n.isSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      const long long s = n[i].asInt();
-      if (s < 0) n[i].fail("seeds must be >= 0");
-      seeds.push_back(static_cast<std::uint64_t>(s));
-    }
-  } else {
-    n.allowKeys({"from", "to"});
-    const long long from = n.getInt("from", 1, 0), to = n.getInt("to", from, 0);
-    if (to < from) n.fail("'to' must be >= 'from'");
-    if (to - from >= 1000000) n.fail("at most a million seeds");
-    for (long long s = from; s <= to; ++s) seeds.push_back(static_cast<std::uint64_t>(s));
-  }
-  if (seeds.empty()) n.fail("the seeds expand to nothing");
-  return seeds;
-}
-
 std::string templateName(const io::Node& t) {
   std::string name = t.getString("type", "?");
   std::string params;
@@ -170,7 +151,7 @@ const io::FieldTable<Factors>& factorTable() {
       io::custom<F>("faults", readTemplates, nullptr, none, "",
                     "fault templates without sensor and onset_s (default [{type: comm_error}]); per-kind overrides as {kind: {...}}"),
       io::custom<F>("onset_s", readOnsets, nullptr, none, "s", "fault onset times, each in [0, t_max_s] (default [1])"),
-      io::custom<F>("seeds", [](const io::Node& n, F& f) { f.seeds = expandSeeds(n); }, nullptr, none, "",
+      io::custom<F>("seeds", [](const io::Node& n, F& f) { f.seeds = expandSeeds(n, 1000000); }, nullptr, none, "",
                     "a list of seeds >= 0 or {from, to} (at most a million; default [1])"),
       io::custom<F>("worlds", [](const io::Node& n, F& f) { f.worlds = n; }, nullptr, none, "",
                     "world files to run the base experiment in (default: its own world)"),
@@ -300,6 +281,25 @@ SweepSpec loadSweep(const std::string& path) {
 }
 
 std::string sweepFactorsMarkdown() { return factorTable().markdown(Factors{}); }
+
+std::vector<std::uint64_t> expandSeeds(const io::Node& n, long long max_seeds) {
+  std::vector<std::uint64_t> seeds;
+  if (n.isSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const long long s = n[i].asInt();
+      if (s < 0) n[i].fail("seeds must be >= 0");
+      seeds.push_back(static_cast<std::uint64_t>(s));
+    }
+  } else {
+    n.allowKeys({"from", "to"});
+    const long long from = n.getInt("from", 1, 0), to = n.getInt("to", from, 0);
+    if (to < from) n.fail("'to' must be >= 'from'");
+    if (to - from >= max_seeds) n.fail("at most " + std::to_string(max_seeds) + " seeds");
+    for (long long s = from; s <= to; ++s) seeds.push_back(static_cast<std::uint64_t>(s));
+  }
+  if (seeds.empty()) n.fail("the seeds expand to nothing");
+  return seeds;
+}
 
 std::string failureSetName(const std::vector<std::string>& set) {
   if (set.empty()) return "none";

@@ -118,9 +118,12 @@ TEST(Readings, FailedRangefinderReadAsMaximumProximity) {
   EXPECT_NEAR(u.left_mps, 0.328108 - 0.4 * 0.383022, 1e-6);
 }
 
-TEST(Readings, ParametersParseAndAreWrittenOnlyWhenChanged) {
+// The readings block is two rows of the controller's field table: written like every other key
+// (the defaults included) and read back exactly.
+TEST(Readings, ParametersParseAndRoundTrip) {
   const ControllerParams d;
-  EXPECT_EQ(toYaml(d).find("readings:"), std::string::npos);
+  EXPECT_NE(toYaml(d).find("failure_speed_factor: 0.5"), std::string::npos);
+  EXPECT_NE(toYaml(d).find("failed_proximity: 1"), std::string::npos);
   const ControllerParams p = parseControllerParams(
       io::Node::loadString("readings: {failure_speed_factor: 0.4, failed_proximity: 0.8}\n", "c.yaml"));
   EXPECT_DOUBLE_EQ(p.readings.failure_speed_factor, 0.4);

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "ibis/experiment/experiment_spec.h"
+#include "ibis/io/yaml.h"
 
 namespace ibis::sweep {
 
@@ -57,5 +58,9 @@ struct SweepSpec {
 
 /// A failure set as results.csv names it: "none", "FR", "FR+scanner" (sensors in set order).
 [[nodiscard]] std::string failureSetName(const std::vector<std::string>& set);
+
+/// A `seeds:` value of a sweep or a suite: a list of integers >= 0, or {from, to} (inclusive), at
+/// most `max_seeds` of them; errors at the node (file:line: key).
+[[nodiscard]] std::vector<std::uint64_t> expandSeeds(const io::Node& n, long long max_seeds);
 
 }  // namespace ibis::sweep
