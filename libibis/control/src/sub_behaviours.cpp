@@ -31,14 +31,7 @@ class StudySpeed final : public SubBehaviour {
  public:
   explicit StudySpeed(const SubBehaviourResources& r) : params_(r.params), build_(r.build) {}
   void prepare(StepContext& ctx) override {
-    const SpeedParams& sp = params_.speed;
-    ctx.nearest_obstacle_m = nearestInCorridor(ctx.points.data(), ctx.points.size(), sp.corridor_half_width_m);
-    // Proximity from the scanner and the remembered holes/overhangs: the live rangefinder echoes
-    // already slow the robot through sub-behaviour 4's own factor f_4 (counting them twice made the
-    // rangefinder-only robot, scanner failed, crawl and turn into obstacles at a tight radius).
-    const double c_near =
-        nearestClearance(ctx.points.data(), ctx.n_vfh, build_.body.halfLength_m(), build_.body.halfWidth_m());
-    ctx.speed_mps = speedLaw(ctx.goal_distance_m, ctx.nearest_obstacle_m, c_near, ctx.v_cap_mps, sp);
+    ctx.speed_mps = studySpeed(ctx, params_.speed, build_);
   }
   WheelSpeeds wheels(const StepContext& ctx, ControllerOutput&) override { return speedWheels(ctx.speed_mps, params_.speed); }
 
@@ -80,12 +73,20 @@ class StudyBraitenberg final : public SubBehaviour {
   Braitenberg& braitenberg_;
 };
 
-template <class T>
-SubBehaviourFactory factoryOf() {
-  return [](const SubBehaviourResources& r) { return std::make_unique<T>(r); };
+}  // namespace
+
+double speedPerception(StepContext& ctx, const SpeedParams& speed, const SensorSuiteSpec& build) {
+  ctx.nearest_obstacle_m = nearestInCorridor(ctx.points.data(), ctx.points.size(), speed.corridor_half_width_m);
+  // Proximity from the scanner and the remembered holes/overhangs: the live rangefinder echoes
+  // already slow the robot through sub-behaviour 4's own factor f_4 (counting them twice made the
+  // rangefinder-only robot, scanner failed, crawl and turn into obstacles at a tight radius).
+  return nearestClearance(ctx.points.data(), ctx.n_vfh, build.body.halfLength_m(), build.body.halfWidth_m());
 }
 
-}  // namespace
+double studySpeed(StepContext& ctx, const SpeedParams& speed, const SensorSuiteSpec& build) {
+  const double c_near_m = speedPerception(ctx, speed, build);
+  return speedLaw(ctx.goal_distance_m, ctx.nearest_obstacle_m, c_near_m, ctx.v_cap_mps, speed);
+}
 
 const char* toString(Slot s) {
   switch (s) {

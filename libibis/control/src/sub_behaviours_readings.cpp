@@ -21,11 +21,7 @@ class ReadingSpeed : public SubBehaviour {
  public:
   explicit ReadingSpeed(const SubBehaviourResources& r) : params_(r.params), build_(r.build) {}
   void prepare(StepContext& ctx) override {
-    const SpeedParams& sp = params_.speed;
-    ctx.nearest_obstacle_m = nearestInCorridor(ctx.points.data(), ctx.points.size(), sp.corridor_half_width_m);
-    const double c_near =
-        nearestClearance(ctx.points.data(), ctx.n_vfh, build_.body.halfLength_m(), build_.body.halfWidth_m());
-    ctx.speed_mps = adjust(ctx, c_near);
+    ctx.speed_mps = adjust(ctx, speedPerception(ctx, params_.speed, build_));
   }
   WheelSpeeds wheels(const StepContext& ctx, ControllerOutput&) override { return speedWheels(ctx.speed_mps, params_.speed); }
 
@@ -101,17 +97,17 @@ class FailedMaxProximityBraitenberg final : public SubBehaviour {
 void addReadingVariants(SubBehaviourRegistry& reg) {
   reg.add(Slot::Speed, "failure_distance",
           "a failed rangefinder's or scanner's 0.01 m still reaches the clearance term: V = cap g(e) m",
-          [](const SubBehaviourResources& r) { return std::make_unique<FailureDistanceSpeed>(r, true); });
+          factoryOf<FailureDistanceSpeed>(true));
   reg.add(Slot::Speed, "failure_distance_rf",
           "as failure_distance, for failed rangefinders only (the scanner's weight c3 = 0 handles it)",
-          [](const SubBehaviourResources& r) { return std::make_unique<FailureDistanceSpeed>(r, false); });
+          factoryOf<FailureDistanceSpeed>(false));
   reg.add(Slot::Speed, "failure_cap", "V x readings.failure_speed_factor while any failure is detected",
-          [](const SubBehaviourResources& r) { return std::make_unique<FailureCapSpeed>(r, true); });
+          factoryOf<FailureCapSpeed>(true));
   reg.add(Slot::Speed, "failure_cap_rf", "V x readings.failure_speed_factor while a rangefinder failure is detected",
-          [](const SubBehaviourResources& r) { return std::make_unique<FailureCapSpeed>(r, false); });
+          factoryOf<FailureCapSpeed>(false));
   reg.add(Slot::Braitenberg, "failed_max_proximity",
           "a failed rangefinder is read as proximity readings.failed_proximity (an obstacle at the nearest range)",
-          [](const SubBehaviourResources& r) { return std::make_unique<FailedMaxProximityBraitenberg>(r); });
+          factoryOf<FailedMaxProximityBraitenberg>());
 }
 
 }  // namespace ibis::control

@@ -46,11 +46,7 @@ class HeadingAwareSpeed final : public SubBehaviour {
   explicit HeadingAwareSpeed(const SubBehaviourResources& r) : params_(r.params), build_(r.build) {}
   void prepare(StepContext& ctx) override {
     // V itself as the study's law computes it (the WaterTank and the other slots read it).
-    const SpeedParams& sp = params_.speed;
-    ctx.nearest_obstacle_m = nearestInCorridor(ctx.points.data(), ctx.points.size(), sp.corridor_half_width_m);
-    const double c_near =
-        nearestClearance(ctx.points.data(), ctx.n_vfh, build_.body.halfLength_m(), build_.body.halfWidth_m());
-    ctx.speed_mps = speedLaw(ctx.goal_distance_m, ctx.nearest_obstacle_m, c_near, ctx.v_cap_mps, sp);
+    ctx.speed_mps = studySpeed(ctx, params_.speed, build_);
   }
   WheelSpeeds wheels(const StepContext& ctx, ControllerOutput&) override {
     return speedWheels(ctx.speed_mps * headingFactor(ctx, build_), params_.speed);
@@ -98,11 +94,6 @@ class HeadingAwareBraitenberg final : public SubBehaviour {
   const SensorSuiteSpec& build_;
   Braitenberg& braitenberg_;
 };
-
-template <class T>
-SubBehaviourFactory factoryOf() {
-  return [](const SubBehaviourResources& r) { return std::make_unique<T>(r); };
-}
 
 }  // namespace
 

@@ -23,6 +23,7 @@
 #include "ibis/core/error.h"
 #include "ibis/core/format.h"
 #include "ibis/inputs/validate.h"
+#include "support/fuzz_message.h"
 #include "support/memory_limit.h"
 #include "support/temp_dir.h"
 
@@ -182,10 +183,8 @@ Outcome fuzz(const std::vector<fs::path>& files, std::uint64_t seed, bool digits
     } catch (const ConfigError& e) {
       ++refused;
       const std::string what = e.what();
-      EXPECT_EQ(what.find('\n'), std::string::npos) << "multi-line message for mutant " << it;
-      EXPECT_EQ(format::printable(what, what.size() + 1), what) << "unprintable message for mutant " << it;
+      test::expectOneLineMessage(what, it);
       EXPECT_LE(what.size(), 1100u) << "mutant " << it;
-      EXPECT_FALSE(what.empty());
     } catch (const std::exception& e) {
       ADD_FAILURE() << "mutant " << it << " of " << s.name << ": not a ConfigError: " << e.what() << "\n--- mutant:\n"
                     << format::printable(m, 4000);

@@ -19,6 +19,7 @@
 #include "ibis/core/error.h"
 #include "ibis/core/format.h"
 #include "ibis/inputs/validate.h"
+#include "support/fuzz_message.h"
 #include "support/memory_limit.h"
 #include "support/temp_dir.h"
 
@@ -104,8 +105,7 @@ TEST(FuzzRawlog, OnlyValidOrAConfigError) {
     } catch (const ConfigError& e) {
       ++refused;
       const std::string what = e.what();
-      EXPECT_EQ(what.find('\n'), std::string::npos) << "multi-line message for mutant " << it;
-      EXPECT_EQ(format::printable(what, what.size() + 1), what) << "unprintable message for mutant " << it;
+      test::expectOneLineMessage(what, it);
       EXPECT_NE(what.find(path), std::string::npos) << "message does not name the file: " << what;
     } catch (const std::exception& e) {
       ADD_FAILURE() << "rawlog mutant " << it << ": not a ConfigError: " << e.what();

@@ -76,7 +76,21 @@ struct SubBehaviourResources {
   Braitenberg& braitenberg;
 };
 
+/// The speed law's perception, shared by every speed variant: sets ctx.nearest_obstacle_m (the
+/// nearest obstacle point in the path corridor, every point) and returns the footprint clearance
+/// c_near of the scanner's obstacle beams and the remembered hazards (the first ctx.n_vfh points).
+[[nodiscard]] double speedPerception(StepContext& ctx, const SpeedParams& speed, const SensorSuiteSpec& build);
+/// The study's V (sub-behaviour 2): speedPerception, then speedLaw at the semiautonomy speed cap.
+[[nodiscard]] double studySpeed(StepContext& ctx, const SpeedParams& speed, const SensorSuiteSpec& build);
+
 using SubBehaviourFactory = std::function<std::unique_ptr<SubBehaviour>(const SubBehaviourResources&)>;
+
+/// The factory of variant T, constructed from the resources and any fixed extra arguments
+/// (e.g. factoryOf<FailureCapSpeed>(true)).
+template <class T, class... Extra>
+SubBehaviourFactory factoryOf(Extra... extra) {
+  return [extra...](const SubBehaviourResources& r) { return std::make_unique<T>(r, extra...); };
+}
 
 class SubBehaviourRegistry {
  public:
