@@ -5,6 +5,7 @@
 
 #include "ibis/control/params.h"
 #include "ibis/faults/fault_spec.h"
+#include "ibis/localisation/gps_ins_ekf.h"
 #include "ibis/sensors/robot_file.h"
 #include "ibis/sweep/sweep.h"
 #include "ibis/world/world.h"
@@ -43,6 +44,11 @@ const std::vector<Part>& parts() {
        "`maps/*.yaml`. Beyond the ranges: x_min_m < x_max_m and y_min_m < y_max_m, each side at most 2000 m,\n"
        "no obstacle more than 2000 m outside the bounds, obstacle names unique.",
        world::worldMarkdown},
+      {"localisation", "Localisation",
+       "The `localisation:` map of an experiment: the GPS/INS extended Kalman filter that gives the\n"
+       "controller its pose, and the GPS integrity monitor that hands over to teleoperation. Every key\n"
+       "is optional; unset noise levels are taken from the robot file's sensors.",
+       localisation::localisationMarkdown},
       {"faults", "Faults", "An experiment's `faults:` list (and a sweep's fault templates). The keys of every fault:",
        faultTables},
       {"sweep-factors", "Sweep factors",

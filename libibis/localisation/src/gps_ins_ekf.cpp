@@ -7,6 +7,7 @@
 
 #include "ibis/core/error.h"
 #include "ibis/core/format.h"
+#include "ibis/io/field_table.h"
 #include "ibis/io/yaml.h"
 #include "ibis/sensors/sensor_suite.h"
 
@@ -14,43 +15,54 @@ namespace ibis::localisation {
 
 const char* toString(LocalisationMode m) { return m == LocalisationMode::Ideal ? "ideal" : "ekf"; }
 
+namespace {
+
+using P = LocalisationParams;
+
+void parseMode(const io::Node& n, P& p);
+void emitMode(YAML::Emitter& e, const P& p, bool) { e << toString(p.mode); }
+
+const io::FieldTable<P>& localisationTable() {
+  using io::Range;
+  static const io::FieldTable<P> t({
+      io::custom<P>("mode", parseMode, emitMode, nullptr, "", "ekf: the GPS/INS filter; ideal: the true pose (no filter)", {"ideal", "ekf"}),
+      io::optionalReal<P>(IBIS_FIELD(P, gps_sigma_m), "m", Range::closed(1e-4, 1e3), "GPS fix noise per axis the filter assumes (default: the robot file's)"),
+      io::optionalReal<P>(IBIS_FIELD(P, compass_sigma_deg), "deg", Range::closed(1e-4, 90), "compass noise the filter assumes (default: the robot file's)"),
+      io::optionalReal<P>(IBIS_FIELD(P, gyro_noise_std_degps), "deg/s", Range::closed(0, 100), "gyro noise per IMU sample (default: the robot file's)"),
+      io::real<P>(IBIS_FIELD(P, odometry_along_std_m_per_sqrt_m), "m/sqrt(m)", Range::closed(0, 10), "encoder travel error along the way, random walk per sqrt(metre)"),
+      io::real<P>(IBIS_FIELD(P, odometry_cross_std_m_per_sqrt_m), "m/sqrt(m)", Range::closed(0, 10), "encoder travel error across the way, random walk per sqrt(metre)"),
+      io::real<P>(IBIS_FIELD(P, yaw_process_std_rad_per_sqrt_rad), "rad/sqrt(rad)", Range::closed(0, 10), "extra heading noise per sqrt(radian turned)"),
+      io::angle<P>("gyro_bias_walk_degps_per_sqrt_s", IBIS_MEMBER(P, gyro_bias_walk_radps_per_sqrt_s), Range::closed(0, 10), "gyro bias random walk", "deg/s/sqrt(s)"),
+      io::real<P>(IBIS_FIELD(P, initial_position_std_m), "m", Range::closed(1e-4, 1e4), "start position prior, standard deviation per axis"),
+      io::angle<P>("initial_yaw_std_deg", IBIS_MEMBER(P, initial_yaw_std_rad), Range::closed(1e-3, 180), "start heading prior, standard deviation"),
+      io::angle<P>("initial_gyro_bias_std_degps", IBIS_MEMBER(P, initial_gyro_bias_std_radps), Range::closed(1e-4, 100), "gyro bias prior, standard deviation", "deg/s"),
+      io::real<P>(IBIS_FIELD(P, initial_odometry_scale_std), "", Range::closed(1e-6, 1), "encoder scale error prior (fraction)"),
+      io::real<P>(IBIS_FIELD(P, odometry_scale_walk_per_sqrt_m), "1/sqrt(m)", Range::closed(0, 1), "its random walk per sqrt(metre)"),
+      io::real<P>(IBIS_FIELD(P, initial_gyro_scale_std), "", Range::closed(1e-6, 1), "gyro scale factor error prior (fraction)"),
+      io::real<P>(IBIS_FIELD(P, gyro_scale_walk_per_sqrt_rad), "1/sqrt(rad)", Range::closed(0, 1), "its random walk per sqrt(radian turned)"),
+      io::real<P>(IBIS_FIELD(P, gps_gate_chi2), "", Range::closed(0, 1e6), "innovation gate on GPS fixes (squared Mahalanobis, 2 dof; 0 = off, 13.8 = 99.9 %)"),
+      io::boolean<P>(IBIS_FIELD(P, use_lever_arm), "model the GPS antenna offset from the robot file"),
+      io::nested<P>(IBIS_NESTED(P, integrity, gpsIntegrityTable()), "GPS integrity monitor: when a GPS fault hands over to teleoperation (see integrity)"),
+  });
+  return t;
+}
+
+void parseMode(const io::Node& n, P& p) {
+  const std::string mode = io::detail::readText(*localisationTable().find("mode"), n);
+  p.mode = mode == "ideal" ? LocalisationMode::Ideal : LocalisationMode::Ekf;
+}
+
+}  // namespace
+
 LocalisationParams parseLocalisationParams(const io::Node& n) {
-  n.expectMap();
-  n.allowKeys({"mode", "gps_sigma_m", "compass_sigma_deg", "gyro_noise_std_degps", "odometry_along_std_m_per_sqrt_m",
-               "odometry_cross_std_m_per_sqrt_m", "yaw_process_std_rad_per_sqrt_rad", "gyro_bias_walk_degps_per_sqrt_s",
-               "initial_position_std_m", "initial_yaw_std_deg", "initial_gyro_bias_std_degps",
-               "initial_odometry_scale_std", "odometry_scale_walk_per_sqrt_m", "initial_gyro_scale_std",
-               "gyro_scale_walk_per_sqrt_rad", "gps_gate_chi2",
-               "use_lever_arm", "integrity"});
   LocalisationParams p;
-  p.mode = n.getChoice("mode", "ekf", {"ideal", "ekf"}) == "ideal" ? LocalisationMode::Ideal : LocalisationMode::Ekf;
-  if (n.has("gps_sigma_m")) p.gps_sigma_m = n.getDouble("gps_sigma_m", 0.0, 1e-4, 1e3);
-  if (n.has("compass_sigma_deg")) p.compass_sigma_rad = n.getAngleDeg("compass_sigma_deg", 0.0, 1e-4, 90.0);
-  if (n.has("gyro_noise_std_degps"))
-    p.gyro_noise_std_radps = deg2rad(n.getDouble("gyro_noise_std_degps", 0.0, 0.0, 100.0));
-  p.odometry_along_std_m_per_sqrt_m =
-      n.getDouble("odometry_along_std_m_per_sqrt_m", p.odometry_along_std_m_per_sqrt_m, 0.0, 10.0);
-  p.odometry_cross_std_m_per_sqrt_m =
-      n.getDouble("odometry_cross_std_m_per_sqrt_m", p.odometry_cross_std_m_per_sqrt_m, 0.0, 10.0);
-  p.yaw_process_std_rad_per_sqrt_rad =
-      n.getDouble("yaw_process_std_rad_per_sqrt_rad", p.yaw_process_std_rad_per_sqrt_rad, 0.0, 10.0);
-  p.gyro_bias_walk_radps_per_sqrt_s =
-      deg2rad(n.getDouble("gyro_bias_walk_degps_per_sqrt_s", rad2deg(p.gyro_bias_walk_radps_per_sqrt_s), 0.0, 10.0));
-  p.initial_position_std_m = n.getDouble("initial_position_std_m", p.initial_position_std_m, 1e-4, 1e4);
-  p.initial_yaw_std_rad = n.getAngleDeg("initial_yaw_std_deg", p.initial_yaw_std_rad, 1e-3, 180.0);
-  p.initial_gyro_bias_std_radps =
-      deg2rad(n.getDouble("initial_gyro_bias_std_degps", rad2deg(p.initial_gyro_bias_std_radps), 1e-4, 100.0));
-  p.initial_odometry_scale_std =
-      n.getDouble("initial_odometry_scale_std", p.initial_odometry_scale_std, 1e-6, 1.0);
-  p.odometry_scale_walk_per_sqrt_m =
-      n.getDouble("odometry_scale_walk_per_sqrt_m", p.odometry_scale_walk_per_sqrt_m, 0.0, 1.0);
-  p.initial_gyro_scale_std = n.getDouble("initial_gyro_scale_std", p.initial_gyro_scale_std, 1e-6, 1.0);
-  p.gyro_scale_walk_per_sqrt_rad =
-      n.getDouble("gyro_scale_walk_per_sqrt_rad", p.gyro_scale_walk_per_sqrt_rad, 0.0, 1.0);
-  p.gps_gate_chi2 = n.getDouble("gps_gate_chi2", p.gps_gate_chi2, 0.0, 1e6);
-  p.use_lever_arm = n.getBool("use_lever_arm", p.use_lever_arm);
-  if (const auto in = n.find("integrity")) p.integrity = parseGpsIntegrityParams(*in);
+  localisationTable().read(n, p);
   return p;
+}
+
+std::string localisationMarkdown() {
+  return localisationTable().markdown(LocalisationParams{}) + "\n`integrity`:\n\n" +
+         gpsIntegrityTable().markdown(GpsIntegrityParams{});
 }
 
 namespace {
@@ -300,8 +312,8 @@ GpsInsLocaliser::GpsInsLocaliser(const LocalisationParams& params, const SensorS
   im.origin = origin;
   im.ideal_pose = X_WB0;
   im.gps_sigma_m = params.gps_sigma_m.value_or(sensors.gps.noise_std_m);
-  im.compass_sigma_rad = params.compass_sigma_rad.value_or(sensors.compass.noise_std_rad);
-  const double gyro_std = params.gyro_noise_std_radps.value_or(sensors.imu.gyro_noise_std_radps);
+  im.compass_sigma_rad = params.compass_sigma_deg ? deg2rad(*params.compass_sigma_deg) : sensors.compass.noise_std_rad;
+  const double gyro_std = params.gyro_noise_std_degps ? deg2rad(*params.gyro_noise_std_degps) : sensors.imu.gyro_noise_std_radps;
   // A noise-free sensor would make R singular: floor the sigmas (1 mm, 0.01 deg).
   im.gps_sigma_m = std::max(im.gps_sigma_m, 1e-3);
   im.compass_sigma_rad = std::max(im.compass_sigma_rad, deg2rad(0.01));

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "ibis/io/field_table.h"
 #include "ibis/io/yaml.h"
 #include "ibis/sensors/sensor_suite.h"
 
@@ -18,17 +19,23 @@ const char* toString(GpsFault f) {
   return "?";
 }
 
+const io::FieldTable<GpsIntegrityParams>& gpsIntegrityTable() {
+  using P = GpsIntegrityParams;
+  using io::Range;
+  static const io::FieldTable<P> t({
+      io::boolean<P>(IBIS_FIELD(P, enabled), "false: GPS faults never hand over to teleoperation"),
+      io::real<P>(IBIS_FIELD(P, fix_timeout_s), "s", Range::closed(1e-3, 1e4), "no new fix for this long: a GPS failure (5 fixes at 5 Hz)"),
+      io::real<P>(IBIS_FIELD(P, jump_threshold_m), "m", Range::closed(1e-3, 1e6), "a fix this far from the prediction: a position jump"),
+      io::real<P>(IBIS_FIELD(P, goal_jump_threshold_m), "m", Range::closed(1e-3, 1e6), "the goal distance changing by this much in one fix: a jump"),
+      io::boolean<P>(IBIS_FIELD(P, resume_semiautonomy_on_recovery), "true: back to semiautonomy once the GPS is healthy again (the study latches)"),
+      io::real<P>(IBIS_FIELD(P, recovery_time_s), "s", Range::closed(0, 1e4), "healthy time before resuming (with resume_semiautonomy_on_recovery)"),
+  });
+  return t;
+}
+
 GpsIntegrityParams parseGpsIntegrityParams(const io::Node& n) {
-  n.expectMap();
-  n.allowKeys({"enabled", "fix_timeout_s", "jump_threshold_m", "goal_jump_threshold_m",
-               "resume_semiautonomy_on_recovery", "recovery_time_s"});
   GpsIntegrityParams p;
-  p.enabled = n.getBool("enabled", p.enabled);
-  p.fix_timeout_s = n.getDouble("fix_timeout_s", p.fix_timeout_s, 1e-3, 1e4);
-  p.jump_threshold_m = n.getDouble("jump_threshold_m", p.jump_threshold_m, 1e-3, 1e6);
-  p.goal_jump_threshold_m = n.getDouble("goal_jump_threshold_m", p.goal_jump_threshold_m, 1e-3, 1e6);
-  p.resume_semiautonomy_on_recovery = n.getBool("resume_semiautonomy_on_recovery", p.resume_semiautonomy_on_recovery);
-  p.recovery_time_s = n.getDouble("recovery_time_s", p.recovery_time_s, 0.0, 1e4);
+  gpsIntegrityTable().read(n, p);
   return p;
 }
 

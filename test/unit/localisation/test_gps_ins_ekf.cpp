@@ -308,8 +308,8 @@ TEST(GpsInsEkf, OnePredictionMatchesTheModelWorkedByHand) {
   // moves along the chord at the mid heading and P = F P0 F' + Q, with F and Q written out here
   // from the model documented in gps_ins_ekf.h (no GPS or compass: a prediction only).
   LocalisationParams p;
-  p.gyro_noise_std_radps = 0.002;
   SensorSuiteSpec spec;
+  spec.imu.gyro_noise_std_radps = 0.002;  // the filter takes the robot file's gyro noise
   spec.imu.rate_hz = 100.0;
   const Pose2 X0{2.0, -1.0, 0.4};
   GpsInsLocaliser loc(p, spec, GeodeticOrigin{}, X0);
@@ -391,8 +391,8 @@ TEST(LocalisationParams, ParsesEveryKeyAndRejectsUnknownOnes) {
   const LocalisationParams p = parseLocalisationParams(n);
   EXPECT_EQ(p.mode, LocalisationMode::Ideal);
   EXPECT_DOUBLE_EQ(*p.gps_sigma_m, 0.5);
-  EXPECT_NEAR(*p.compass_sigma_rad, deg2rad(2.0), 1e-12);
-  EXPECT_NEAR(*p.gyro_noise_std_radps, deg2rad(0.2), 1e-12);
+  EXPECT_DOUBLE_EQ(*p.compass_sigma_deg, 2.0);
+  EXPECT_DOUBLE_EQ(*p.gyro_noise_std_degps, 0.2);
   EXPECT_DOUBLE_EQ(p.odometry_along_std_m_per_sqrt_m, 0.03);
   EXPECT_DOUBLE_EQ(p.gps_gate_chi2, 13.8);
   EXPECT_FALSE(p.use_lever_arm);

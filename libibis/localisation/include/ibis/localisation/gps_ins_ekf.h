@@ -36,8 +36,8 @@ const char* toString(LocalisationMode m);
 struct LocalisationParams {
   LocalisationMode mode{LocalisationMode::Ekf};
   std::optional<double> gps_sigma_m;             ///< per horizontal axis; default GpsSpec::noise_std_m
-  std::optional<double> compass_sigma_rad;       ///< default CompassSpec::noise_std_rad
-  std::optional<double> gyro_noise_std_radps;    ///< per IMU sample; default ImuSpec::gyro_noise_std_radps
+  std::optional<double> compass_sigma_deg;       ///< default CompassSpec::noise_std_rad (in degrees here, as in the file)
+  std::optional<double> gyro_noise_std_degps;    ///< per IMU sample; default ImuSpec::gyro_noise_std_radps (deg/s here)
   /// Encoder travel errors as random walks in distance (variance grows linearly with the metres
   /// travelled, so the tuning does not depend on the odometry rate). The systematic scale error
   /// is a state of its own (a random walk cannot stand for a constant bias: NEES).
@@ -60,29 +60,12 @@ struct LocalisationParams {
   GpsIntegrityParams integrity;                  ///< `integrity:` sub-map
 };
 
-/// Parses a `localisation:` map:
-///   localisation:
-///     mode: ekf                      # ideal | ekf
-///     gps_sigma_m: 0.3               # optional, default: robot file
-///     compass_sigma_deg: 1.0         # optional, default: robot file
-///     gyro_noise_std_degps: 0.1      # optional, default: robot file
-///     odometry_along_std_m_per_sqrt_m: 0.001
-///     odometry_cross_std_m_per_sqrt_m: 0.001
-///     yaw_process_std_rad_per_sqrt_rad: 0.001
-///     gyro_bias_walk_degps_per_sqrt_s: 0.0006
-///     initial_position_std_m: 0.1
-///     initial_yaw_std_deg: 2
-///     initial_gyro_bias_std_degps: 0.2
-///     initial_odometry_scale_std: 0.02
-///     odometry_scale_walk_per_sqrt_m: 0.0001
-///     initial_gyro_scale_std: 0.01
-///     gyro_scale_walk_per_sqrt_rad: 0.0001
-///     gps_gate_chi2: 0               # 0 = off; e.g. 13.8 (99.9 %) rejects outliers
-///     use_lever_arm: true
-///     integrity: {fix_timeout_s: 1.0, jump_threshold_m: 10, goal_jump_threshold_m: 10,
-///                 resume_semiautonomy_on_recovery: false, recovery_time_s: 2.0, enabled: true}
-/// All keys optional; unknown keys are ConfigErrors.
+/// Parses a `localisation:` map (strict: every key optional, unknown keys and out-of-range values
+/// are ConfigErrors) through the field table of gps_ins_ekf.cpp; `ibis defaults --markdown` lists
+/// its keys, units, ranges and defaults (docs/parameters.md#localisation).
 [[nodiscard]] LocalisationParams parseLocalisationParams(const io::Node& node);
+/// The reference tables of `localisation:` and its `integrity:` map (docs/parameters.md).
+[[nodiscard]] std::string localisationMarkdown();
 
 class GpsInsLocaliser {
  public:

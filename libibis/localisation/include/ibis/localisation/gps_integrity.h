@@ -17,6 +17,8 @@
 
 namespace ibis::io {
 class Node;
+template <class T>
+class FieldTable;
 }
 
 namespace ibis::localisation {
@@ -32,6 +34,8 @@ struct GpsIntegrityParams {
 
 /// Parses an `integrity:` map (all keys optional, unknown keys are errors).
 [[nodiscard]] GpsIntegrityParams parseGpsIntegrityParams(const io::Node& node);
+/// Its field table (keys, units, ranges, defaults, docs), for the reference and nested reading.
+[[nodiscard]] const io::FieldTable<GpsIntegrityParams>& gpsIntegrityTable();
 
 enum class GpsFault { None, NoFix, StaleFix, PositionJump, GoalDistanceJump };
 const char* toString(GpsFault f);
