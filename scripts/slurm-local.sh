@@ -15,7 +15,11 @@ down() {
   done
 }
 
+answers() { command -v sinfo > /dev/null && sinfo -h -o %T 2> /dev/null | grep -qE "idle|mixed|allocated"; }
+
 up() {
+  # Already up (another clone's test run, or an earlier `up`): keep it, so that runs share it.
+  if answers; then echo "[slurm-local] already up: $(sinfo -h)"; return 0; fi
   if ! command -v slurmctld > /dev/null || ! command -v munged > /dev/null; then
     export DEBIAN_FRONTEND=noninteractive
     apt-get update -qq
@@ -53,7 +57,7 @@ CONF
   slurmd -D > "$STATE/slurmd.log" 2>&1 &
   echo $! > "$STATE/slurmd.pid"
   for _ in $(seq 1 30); do
-    if sinfo -h -o %T 2> /dev/null | grep -qE "idle|mixed"; then echo "[slurm-local] up: $(sinfo -h)"; return 0; fi
+    if answers; then echo "[slurm-local] up: $(sinfo -h)"; return 0; fi
     sleep 1
   done
   echo "[slurm-local] the cluster did not come up (see slurmctld/slurmd logs)" >&2
