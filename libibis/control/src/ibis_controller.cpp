@@ -13,7 +13,12 @@
 namespace ibis::control {
 namespace {
 constexpr std::size_t kMemoryCapacity = 256;
+constexpr std::size_t kBlindCapacity = 512;  ///< robust.blind_memory_s: kept scanner points
+
+LeaveRule leaveRule(const RobustParams& r) {
+  return r.follow_leave == "best_distance" ? LeaveRule::BestDistance : LeaveRule::Study;
 }
+}  // namespace
 
 IbisController::IbisController(const ControllerParams& params, const SensorSuiteSpec& robot_build)
     : params_(params),
@@ -21,7 +26,7 @@ IbisController::IbisController(const ControllerParams& params, const SensorSuite
       track_eff_m_(params.track_eff_factor * robot_build.body.track_m),
       vfh_(params.vfh, robot_build.scanner),
       braitenberg_(params.braitenberg, robot_build.rangefinders),
-      tank_(params.water_tank),
+      tank_(params.water_tank, leaveRule(params.robust)),
       detector_(params.detection, robot_build) {
   const SubBehaviourResources resources{params_, build_, vfh_, braitenberg_};
   for (Slot slot : kSlots) {
@@ -33,8 +38,10 @@ IbisController::IbisController(const ControllerParams& params, const SensorSuite
   health_.rangefinder_failed.assign(robot_build.rangefinders.size(), false);
   excluded_.assign(robot_build.rangefinders.size(), false);
   points_.reserve(static_cast<std::size_t>(robot_build.scanner.beams) + robot_build.rangefinders.size() +
-                  kMemoryCapacity);
+                  kMemoryCapacity + kBlindCapacity);
   memory_.reserve(kMemoryCapacity);
+  blind_.reserve(kBlindCapacity);
+  overhang_near_.assign(robot_build.rangefinders.size(), 0);
   teleop_reason_.reserve(64);
 }
 
@@ -46,6 +53,11 @@ void IbisController::reset() {
   tank_.reset();
   points_.clear();
   memory_.clear();
+  blind_.clear();
+  std::fill(overhang_near_.begin(), overhang_near_.end(), 0);
+  last_command_ = WheelSpeeds{};
+  stall_since_s_ = -1.0;
+  backing_off_ = false;
   mode_ = Mode::Semiautonomy;
   teleop_reason_.clear();
   has_last_t_ = false;
@@ -148,18 +160,7 @@ void IbisController::rememberHazards(const Pose2& X_WB, double t_s, bool remembe
     // turns away (the 55 deg gap between FL/FR and SL/SR), and the robot then turns its corner
     // into it: remember it too.
     if (kind == HazardKind::Convex && !remember_convex) continue;
-    const Vec2 p_W = X_WB.transformPoint(braitenberg_.hazard(k).point_B);
-    auto near = std::find_if(memory_.begin(), memory_.end(), [&](const RememberedHazard& m) {
-      return (m.p_W - p_W).squaredNorm() <= bp.memory_merge_m * bp.memory_merge_m;
-    });
-    if (near != memory_.end()) {
-      near->t_s = t_s;  // keep the position: a hole's point moves with the ground spot
-    } else if (memory_.size() < kMemoryCapacity) {
-      memory_.push_back({p_W, t_s});
-    } else {  // full: replace the oldest
-      *std::min_element(memory_.begin(), memory_.end(),
-                        [](const RememberedHazard& a, const RememberedHazard& b) { return a.t_s < b.t_s; }) = {p_W, t_s};
-    }
+    rememberAt(X_WB.transformPoint(braitenberg_.hazard(k).point_B), t_s, kind == HazardKind::Overhang);
   }
   const Vec2 here = X_WB.position();
   memory_.erase(std::remove_if(memory_.begin(), memory_.end(),
@@ -170,6 +171,134 @@ void IbisController::rememberHazards(const Pose2& X_WB, double t_s, bool remembe
   for (const RememberedHazard& m : memory_) points_.push_back(X_WB.inverseTransformPoint(m.p_W));
   for (int k = 0; k < braitenberg_.sensors(); ++k)
     if (braitenberg_.hazard(k).kind == HazardKind::Convex) points_.push_back(braitenberg_.hazard(k).point_B);
+}
+
+void IbisController::rememberAt(const Vec2& p_W, double t_s, bool overhang, bool move) {
+  const double merge = params_.braitenberg.memory_merge_m;
+  auto near = std::find_if(memory_.begin(), memory_.end(), [&](const RememberedHazard& m) {
+    return (m.p_W - p_W).squaredNorm() <= merge * merge;
+  });
+  if (near != memory_.end()) {
+    near->t_s = t_s;  // keep the position: a hole's point moves with the ground spot
+    near->overhang = near->overhang || overhang;
+    if (move) near->p_W = p_W;
+  } else if (memory_.size() < kMemoryCapacity) {
+    memory_.push_back({p_W, t_s, overhang});
+  } else {  // full: replace the oldest
+    *std::min_element(memory_.begin(), memory_.end(), [](const RememberedHazard& a, const RememberedHazard& b) {
+      return a.t_s < b.t_s;
+    }) = {p_W, t_s, overhang};
+  }
+}
+
+std::size_t IbisController::rememberedOverhangs() const {
+  return static_cast<std::size_t>(
+      std::count_if(memory_.begin(), memory_.end(), [](const RememberedHazard& m) { return m.overhang; }));
+}
+
+bool IbisController::inScannerView(const Vec2& p_B) const {
+  const ScannerSpec& sc = build_.scanner;
+  const Vec2 d = p_B - Vec2(sc.mount.x_m, sc.mount.y_m);
+  const double half_fov = 0.5 * sc.fov_rad;
+  return std::fabs(wrapAngle(std::atan2(d.y(), d.x()) - sc.mount.yaw_rad)) <= half_fov && d.norm() > sc.range_min_m;
+}
+
+void IbisController::rememberBlindSectors(const Pose2& X_WB, double t_s) {
+  // Kept scanner points leave the memory when old, far, or back in the field of view (the live
+  // scan speaks for them there); the others join this step's obstacle points.
+  const RobustParams& rp = params_.robust;
+  const Vec2 here = X_WB.position();
+  const std::size_t n_live = points_.size();
+  blind_.erase(std::remove_if(blind_.begin(), blind_.end(),
+                              [&](const RememberedHazard& m) {
+                                return m.t_s < t_s - rp.blind_memory_s || (m.p_W - here).norm() > rp.blind_memory_range_m ||
+                                       inScannerView(X_WB.inverseTransformPoint(m.p_W));
+                              }),
+               blind_.end());
+  for (const RememberedHazard& m : blind_) points_.push_back(X_WB.inverseTransformPoint(m.p_W));
+  const double merge2 = rp.blind_memory_merge_m * rp.blind_memory_merge_m;
+  for (std::size_t i = 0; i < n_live; ++i) {
+    if (points_[i].norm() > rp.blind_memory_range_m) continue;
+    const Vec2 p_W = X_WB.transformPoint(points_[i]);
+    auto near = std::find_if(blind_.begin(), blind_.end(),
+                             [&](const RememberedHazard& m) { return (m.p_W - p_W).squaredNorm() <= merge2; });
+    if (near != blind_.end()) {
+      near->t_s = t_s;
+    } else if (blind_.size() < kBlindCapacity) {
+      blind_.push_back({p_W, t_s, false});
+    } else {
+      *std::min_element(blind_.begin(), blind_.end(), [](const RememberedHazard& a, const RememberedHazard& b) {
+        return a.t_s < b.t_s;
+      }) = {p_W, t_s, false};
+    }
+  }
+}
+
+void IbisController::keepOverhangsInsideMinRange(const Pose2& X_WB, double t_s, const SensorFrame* frame) {
+  if (frame == nullptr || frame->ranges.size() != overhang_near_.size()) return;
+  const RobustParams& rp = params_.robust;
+  for (int k = 0; k < braitenberg_.sensors(); ++k) {
+    const auto uk = static_cast<std::size_t>(k);
+    const RangefinderGeometry& g = braitenberg_.geometry(k);
+    if (!g.upTilted() || excluded_[uk]) {
+      overhang_near_[uk] = 0;
+      continue;
+    }
+    const RangeReading& r = frame->ranges[uk];
+    const double r_min = g.spec().range_min_m;
+    const HazardKind kind = braitenberg_.hazard(k).kind;
+    const bool lost = kind == HazardKind::None && (!r.echo || r.range_m < r_min);
+    // The overhang came closer than the minimum range: it lies between the unit and that range.
+    if (overhang_near_[uk] != 0 && lost) rememberAt(X_WB.transformPoint(g.ray().pointB(0.5 * r_min)), t_s, true, true);
+    overhang_near_[uk] = kind == HazardKind::Overhang && r.range_m < r_min + rp.overhang_keep_band_m ? 1 : 0;
+  }
+}
+
+bool IbisController::overhangInSweep(const Pose2& X_WB) const {
+  const double reach = std::hypot(build_.body.halfLength_m(), build_.body.halfWidth_m()) +
+                       params_.robust.overhang_sweep_margin_m;
+  for (const RememberedHazard& m : memory_) {
+    if (!m.overhang) continue;
+    const Vec2 p = X_WB.inverseTransformPoint(m.p_W);
+    if (p.x() > 0.0 && p.norm() < reach) return true;
+  }
+  return false;
+}
+
+WheelSpeeds IbisController::backOff() const {
+  const double hl = build_.body.halfLength_m(), hw = build_.body.halfWidth_m();
+  constexpr double kRearClearance_m = 0.3;
+  for (const Vec2& p : points_)
+    if (p.x() < 0.0 &&
+        std::hypot(std::max(0.0, std::fabs(p.x()) - hl), std::max(0.0, std::fabs(p.y()) - hw)) < kRearClearance_m)
+      return {};
+  const double v = params_.robust.overhang_backoff_mps;
+  return {-v, -v};
+}
+
+bool IbisController::driveStalled(const ControllerInput& in) {
+  const RobustParams& rp = params_.robust;
+  if (in.sensors == nullptr || in.sensors->odometry.t_s < 0.0) return false;
+  const OdometryReading& od = in.sensors->odometry;
+  auto stalled = [&](double cmd, double wheel) {
+    return std::fabs(cmd) >= rp.stall_command_mps && std::fabs(wheel) < rp.stall_ratio * std::fabs(cmd);
+  };
+  if (!stalled(last_command_.left_mps, od.left_wheel_mps) && !stalled(last_command_.right_mps, od.right_wheel_mps)) {
+    stall_since_s_ = -1.0;
+    return false;
+  }
+  if (stall_since_s_ < 0.0) stall_since_s_ = in.t_s;
+  return in.t_s - stall_since_s_ >= rp.stall_time_s;
+}
+
+double IbisController::freeAlong(double bearing_rad, double cap_m) const {
+  const Vec2 u(std::cos(bearing_rad), std::sin(bearing_rad));
+  double free_m = cap_m;
+  for (const Vec2& p : points_) {
+    const double along = p.dot(u), lateral = std::fabs(u.x() * p.y() - u.y() * p.x());
+    if (along > 0.0 && along < free_m && lateral <= params_.speed.corridor_half_width_m) free_m = along;
+  }
+  return free_m;
 }
 
 namespace {
@@ -202,6 +331,7 @@ bool IbisController::updateMode(const ControllerInput& in, double e_m, Controlle
   if (in.sensors != nullptr)
     for (const BumperReading& b : in.sensors->bumpers)
       if (b.contact) mode_ = Mode::EmergencyStop;
+  if (params_.robust.contact_stop && !latched() && driveStalled(in)) mode_ = Mode::EmergencyStop;
   if (!latched() && params_.operator_abort_t_s && in.t_s >= *params_.operator_abort_t_s) mode_ = Mode::Aborted;
   if (!latched() && e_m <= params_.goal_reach_tolerance_m) mode_ = Mode::GoalReached;
   out.mode = mode_;
@@ -230,7 +360,9 @@ void IbisController::perceive(const ControllerInput& in, const SensorFrame* fram
     }
   }
   braitenberg_.classify(frame != nullptr ? frame->ranges : kNoRanges, excluded_);
-  n_scan_ = points_.size();
+  if (params_.robust.blind_memory_s > 0.0 && scanner_ok) rememberBlindSectors(in.X_WB_estimate, in.t_s);
+  n_scan_ = points_.size();  // the live beams, then the kept blind-sector points
+  if (params_.robust.overhang_keep) keepOverhangsInsideMinRange(in.X_WB_estimate, in.t_s, frame);
   rememberHazards(in.X_WB_estimate, in.t_s, !scanner_ok);
   n_vfh_ = n_scan_ + memory_.size();  // scanner beams + remembered holes/overhangs
 }
@@ -259,6 +391,7 @@ void IbisController::decideBehaviour(const ControllerInput& in, StepContext& ctx
   s.goal_bearing_clear = bearingClear(ctx.goal_bearing_rad, ctx.goal_distance_m, ctx.scanner_ok);
   s.speed_mps = in.speed_mps;
   if (!ctx.scanner_ok) s.obstacle_side = nearestHazardSide();
+  if (params_.robust.follow_leave != "study") s.goal_free_m = freeAlong(ctx.goal_bearing_rad, ctx.goal_distance_m);
   const Behaviour beh =
       tank_.update(ctx.goal_distance_m, ctx.v_cap_mps * goalSpeedFactor(ctx.goal_distance_m, params_.speed), ctx.dt_s, s);
   out.behaviour = beh;
@@ -291,6 +424,12 @@ WheelSpeeds IbisController::weightedSum(const ControllerOutput& out) const {
 }
 
 ControllerOutput IbisController::step(const ControllerInput& in) {
+  const ControllerOutput out = decide(in);
+  last_command_ = out.command;
+  return out;
+}
+
+ControllerOutput IbisController::decide(const ControllerInput& in) {
   requireFiniteInput(in);
   ControllerOutput out;
   const double dt = has_last_t_ && in.t_s > last_t_s_ ? in.t_s - last_t_s_ : 1.0 / params_.control_rate_hz;
@@ -326,6 +465,8 @@ ControllerOutput IbisController::step(const ControllerInput& in) {
   decideBehaviour(in, ctx, out);
   for (std::size_t j = 0; j < sub_.size(); ++j) out.sub_behaviour[j] = sub_[j]->wheels(ctx, out);
   out.command = weightedSum(out);
+  backing_off_ = params_.robust.overhang_keep && overhangInSweep(in.X_WB_estimate);
+  if (backing_off_) out.command = backOff();
   return out;
 }
 

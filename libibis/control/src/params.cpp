@@ -180,11 +180,31 @@ std::vector<io::Field<P>> behaviourRows() {
       real<P>(IBIS_FIELD(P, readings.failed_proximity), "", Range::closed(0, 1), "Braitenberg variant failed_max_proximity: the proximity a failed rangefinder reads as"),
   };
 }
+
+/// ... and the options beyond the study (all off by default: the study).
+std::vector<io::Field<P>> robustRows() {
+  return {
+      section<P>("robust", "options beyond the study (docs/worlds.md#the-robust-controller); the defaults are the study"),
+      real<P>(IBIS_FIELD(P, robust.blind_memory_s), "s", Range::closed(0, 1000), "keep scanner obstacle points that left its field of view this long (0: off)"),
+      real<P>(IBIS_FIELD(P, robust.blind_memory_range_m), "m", pos, "only scanner points this close to the robot are kept"),
+      real<P>(IBIS_FIELD(P, robust.blind_memory_merge_m), "m", Range::above(0, 10), "a point this close to a kept one refreshes it"),
+      boolean<P>(IBIS_FIELD(P, robust.contact_stop), "a stalled drive (body contact anywhere) is a bumper event: emergency stop"),
+      real<P>(IBIS_FIELD(P, robust.stall_time_s), "s", Range::above(0, 100), "the drive is stalled after this long ..."),
+      real<P>(IBIS_FIELD(P, robust.stall_ratio), "", share, "... with a wheel's encoder speed below this share of its command ..."),
+      real<P>(IBIS_FIELD(P, robust.stall_command_mps), "m/s", Range::above(0, 10), "... and the command at least this"),
+      text<P>(IBIS_FIELD(P, robust.follow_leave), "leave rule of the follow behaviours: study (below the switch distance) or best_distance (DistBug)", {"study", "best_distance"}),
+      boolean<P>(IBIS_FIELD(P, robust.overhang_keep), "keep an overhang lost inside the up-tilted rangefinder's minimum range; back off instead of turning into it"),
+      real<P>(IBIS_FIELD(P, robust.overhang_keep_band_m), "m", dist, "an overhang seen within this of the minimum range and then lost is inside it"),
+      real<P>(IBIS_FIELD(P, robust.overhang_sweep_margin_m), "m", dist, "a kept overhang within half-diagonal + this, ahead: no turning"),
+      real<P>(IBIS_FIELD(P, robust.overhang_backoff_mps), "m/s", Range::closed(0, 2), "backing-off speed while a kept overhang is in the turning sweep"),
+  };
+}
 #undef IBIS_WEIGHTS
 
 std::vector<io::Field<P>> rows() {
-  std::vector<io::Field<P>> r = motionRows(), b = behaviourRows();
+  std::vector<io::Field<P>> r = motionRows(), b = behaviourRows(), o = robustRows();
   r.insert(r.end(), b.begin(), b.end());
+  r.insert(r.end(), o.begin(), o.end());
   return r;
 }
 

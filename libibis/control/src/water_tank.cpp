@@ -20,7 +20,7 @@ void WaterTank::reset() {
   level_ = 0.0;
   behaviour_ = Behaviour::GoToGoalAvoid;
   has_prev_ = false;
-  prev_e_m_ = e_switch_m_ = 0.0;
+  prev_e_m_ = e_switch_m_ = e_best_m_ = 0.0;
   switched_ = false;
 }
 
@@ -28,7 +28,13 @@ void WaterTank::setBehaviour(Behaviour b, double e_m) {
   switched_ = b != behaviour_;
   behaviour_ = b;
   level_ = 0.0;
-  e_switch_m_ = e_m;
+  e_switch_m_ = e_best_m_ = e_m;
+}
+
+bool WaterTank::leaveFollow(double e_m, const Situation& s) const {
+  if (behaviour_ == Behaviour::GoToGoalAvoid || !s.goal_bearing_clear) return false;
+  if (rule_ == LeaveRule::BestDistance) return e_m - s.goal_free_m < e_best_m_ - params_.leave_progress_m;
+  return e_m < e_switch_m_ - params_.leave_progress_m;
 }
 
 Behaviour WaterTank::update(double e_m, double v_ref_mps, double dt_s, const Situation& s) {
@@ -36,7 +42,7 @@ Behaviour WaterTank::update(double e_m, double v_ref_mps, double dt_s, const Sit
   if (!has_prev_) {
     has_prev_ = true;
     prev_e_m_ = e_m;
-    e_switch_m_ = e_m;
+    e_switch_m_ = e_best_m_ = e_m;
     return behaviour_;
   }
   const double progress =
@@ -46,11 +52,11 @@ Behaviour WaterTank::update(double e_m, double v_ref_mps, double dt_s, const Sit
   level_ = std::max(0.0, level_ + std::max(0.0, expected - progress) - params_.leak_mps * dt_s);
   if (!params_.enabled) return behaviour_;
 
-  if (behaviour_ != Behaviour::GoToGoalAvoid && s.goal_bearing_clear &&
-      e_m < e_switch_m_ - params_.leave_progress_m) {
+  if (leaveFollow(e_m, s)) {
     setBehaviour(Behaviour::GoToGoalAvoid, e_m);
     return behaviour_;
   }
+  e_best_m_ = std::min(e_best_m_, e_m);
   if (level_ >= capacity()) {
     const Behaviour next = behaviour_ == Behaviour::GoToGoalAvoid ? select(s) : Behaviour::GoToGoalAvoid;
     setBehaviour(next, e_m);  // empties the tank even when the behaviour stays

@@ -15,7 +15,8 @@
 /// turn is kept.
 ///
 /// Modes (checked in this order every step):
-///  - EmergencyStop: latched on any bumper contact, in every mode; command 0;
+///  - EmergencyStop: latched on any bumper contact, in every mode; command 0; with
+///    robust.contact_stop also on a stalled drive (a body contact anywhere, e.g. the side);
 ///  - Aborted: latched when t >= operator_abort_t_s (if set); command 0;
 ///  - GoalReached: latched when the goal distance <= goal_reach_tolerance_m; command 0;
 ///  - Teleoperation (requestTeleoperation()): command = input.operator_command;
@@ -72,8 +73,17 @@ class IbisController {
   [[nodiscard]] const FailureDetector& detector() const { return detector_; }
   /// Rangefinder hazards currently remembered (params.braitenberg.memory_*).
   [[nodiscard]] std::size_t rememberedHazards() const { return memory_.size(); }
+  /// Scanner points kept for the blind sectors (params.robust.blind_memory_s), in or out of view.
+  [[nodiscard]] std::size_t blindSectorPoints() const { return blind_.size(); }
+  /// Remembered overhangs (seen, or kept inside the up-tilted rangefinder's minimum range).
+  [[nodiscard]] std::size_t rememberedOverhangs() const;
+  /// True while a remembered overhang lies in the turning sweep ahead and the robot backs off
+  /// (params.robust.overhang_keep).
+  [[nodiscard]] bool backingOffOverhang() const { return backing_off_; }
 
  private:
+  /// One step's output (step() keeps its command for the stall detection).
+  ControllerOutput decide(const ControllerInput& in);
   [[nodiscard]] bool latched() const;
   [[nodiscard]] bool bearingClear(double bearing_rad, double goal_distance_m, bool scanner_ok) const;
   /// health_ = detected OR forced; excluded_ = failed OR this sample dropped by the envelope filter.
@@ -82,6 +92,25 @@ class IbisController {
   /// remembered ones (body frame), then this step's convex rangefinder hazards, to points_.
   /// remember_convex: also remember convex obstacles (scanner failed: the rangefinders lose them).
   void rememberHazards(const Pose2& X_WB, double t_s, bool remember_convex);
+  /// robust.blind_memory_s: forgets kept scanner points that are old, far or back in view,
+  /// appends the others (body frame) to points_, then keeps this step's scanner points.
+  void rememberBlindSectors(const Pose2& X_WB, double t_s);
+  /// True when the body-frame point lies in the scanner's field of view (and range).
+  [[nodiscard]] bool inScannerView(const Vec2& p_B) const;
+  /// robust.contact_stop: a wheel commanded at least stall_command_mps turns (encoders) at less
+  /// than stall_ratio of its command, for stall_time_s.
+  [[nodiscard]] bool driveStalled(const ControllerInput& in);
+  /// robust.overhang_keep: an up-tilted unit that saw an overhang near its minimum range and now
+  /// sees nothing (or reads below the minimum range) keeps it as a hazard inside that range.
+  void keepOverhangsInsideMinRange(const Pose2& X_WB, double t_s, const SensorFrame* frame);
+  /// Adds (or refreshes) a remembered hazard at p_W; move: a refreshed one moves to p_W.
+  void rememberAt(const Vec2& p_W, double t_s, bool overhang, bool move = false);
+  /// robust.overhang_keep: a remembered overhang within the turning sweep ahead of the body.
+  [[nodiscard]] bool overhangInSweep(const Pose2& X_WB) const;
+  /// Straight back at robust.overhang_backoff_mps (0 with an obstacle close behind).
+  [[nodiscard]] WheelSpeeds backOff() const;
+  /// Free distance along bearing (path corridor), up to cap_m.
+  [[nodiscard]] double freeAlong(double bearing_rad, double cap_m) const;
   /// Goal-heading target for the scanner-failed robot: the free direction nearest the goal bearing.
   [[nodiscard]] double rangefinderTarget(double bearing_rad, double goal_distance_m);
   /// Failure detection and the flags in force; returns the frame the sub-behaviours see.
@@ -100,6 +129,7 @@ class IbisController {
   struct RememberedHazard {
     Vec2 p_W;
     double t_s;
+    bool overhang{false};
   };
 
   ControllerParams params_;
@@ -115,6 +145,11 @@ class IbisController {
   SensorHealth health_;
   std::vector<bool> excluded_;  ///< rangefinders sub-behaviour 4 skips this step
   std::vector<RememberedHazard> memory_;  ///< fixed capacity (kMemoryCapacity), no allocation per step
+  std::vector<RememberedHazard> blind_;   ///< robust.blind_memory_s: kept scanner points (kBlindCapacity)
+  std::vector<char> overhang_near_;       ///< per rangefinder: saw an overhang near its minimum range last step
+  WheelSpeeds last_command_;              ///< the command of the previous step (stall detection)
+  double stall_since_s_{-1.0};            ///< start of the current stall (< 0: none)
+  bool backing_off_{false};
   Mode mode_{Mode::Semiautonomy};
   std::string teleop_reason_;
   bool has_last_t_{false};

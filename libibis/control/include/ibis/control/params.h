@@ -192,6 +192,43 @@ struct ReadingParams {
   double failed_proximity{1.0};
 };
 
+/// Options beyond the study (docs/worlds.md#the-robust-controller), each off by default: with
+/// the defaults the controller is the study's, bit for bit (the paper experiments do not change).
+/// experiments/controllers/robust.yaml switches them on.
+struct RobustParams {
+  /// Obstacle memory for the scanner's blind sectors: scanner obstacle points within
+  /// blind_memory_range_m are kept in the world frame (from the pose estimate); once they leave
+  /// the scanner's field of view (beside the robot, between its +-50 deg and the side
+  /// rangefinders) they still join the obstacle points (speed, VFH, WaterTank, follow) for this
+  /// long. Points back in the field of view are dropped: the live scan speaks for them. 0: off.
+  double blind_memory_s{0.0};
+  double blind_memory_range_m{3.0};   ///< only points this close to the robot are kept
+  double blind_memory_merge_m{0.15};  ///< a point this close to a kept one refreshes it
+  /// Body contact anywhere as a bumper event: the drive is stalled (a wheel commanded at least
+  /// stall_command_mps turns at less than stall_ratio of its command, by the wheel encoders)
+  /// for stall_time_s -> emergency stop, as a bumper contact. The bumpers cover only the front
+  /// and rear faces; a side contact blocks the body but trips no bumper. Off: the study.
+  bool contact_stop{false};
+  double stall_time_s{0.5};
+  double stall_ratio{0.2};
+  double stall_command_mps{0.2};
+  /// Leaving a follow behaviour: "study" (goal distance below the distance at the switch by
+  /// water_tank.leave_progress_m, goal bearing clear) or "best_distance" (DistBug: the free
+  /// distance F toward the goal would bring the robot closer than the best goal distance since
+  /// the follow began: e - F < e_best - leave_progress_m).
+  std::string follow_leave{"study"};
+  /// The up-tilted rangefinder inside its minimum range: an overhang seen within
+  /// overhang_keep_band_m of the minimum range and then lost (no echo, or an echo below the
+  /// minimum range) is inside it: it is kept as a hazard (world frame, braitenberg.memory_time_s)
+  /// and, while a kept overhang lies within the body's turning sweep (half-diagonal +
+  /// overhang_sweep_margin_m) ahead, the robot does not turn: it backs straight off at
+  /// overhang_backoff_mps. Off: the study (the overhang is forgotten under the minimum range).
+  bool overhang_keep{false};
+  double overhang_keep_band_m{0.5};
+  double overhang_sweep_margin_m{0.15};
+  double overhang_backoff_mps{0.3};
+};
+
 struct ControllerParams {
   double control_rate_hz{20.0};
   double semiautonomy_speed_max_mps{1.4};  ///< cap on each wheel command in semiautonomy
@@ -211,6 +248,7 @@ struct ControllerParams {
   /// control/sub_behaviour.h): "study" is the documented reconstruction.
   std::array<std::string, 4> sub_behaviours{{"study", "study", "study", "study"}};
   ReadingParams readings;
+  RobustParams robust;
 };
 
 /// Parses and validates a controller map (unknown keys, out-of-range values -> ConfigError).

@@ -16,6 +16,12 @@
 /// Bug-style leave condition of a follow behaviour: goal bearing clear and goal distance smaller
 /// than at the switch by leave_progress_m -> GoToGoalAvoid. The tank is emptied on every switch
 /// and on every overflow.
+/// Leave rule LeaveRule::BestDistance (robust.follow_leave: best_distance, DistBug): goal bearing
+/// clear and e - F < e_best - leave_progress_m, F the free distance toward the goal
+/// (Situation::goal_free_m), e_best the smallest goal distance since the follow began; so the
+/// robot hands back as soon as the free way toward the goal would take it closer than it has
+/// been, even from farther away than at the switch (and never into a trap it has been in: there
+/// the free distance stops at the wall it met).
 #include "ibis/control/controller.h"
 #include "ibis/control/params.h"
 
@@ -29,11 +35,17 @@ struct Situation {
   double speed_mps{0.0};  ///< measured forward speed (the follow behaviours' progress)
   /// Side of the nearest obstacle when known (+1 left, -1 right); 0: choose the side from the goal bearing.
   int obstacle_side{0};
+  /// Free distance along the goal bearing (path corridor; capped at the goal distance and the
+  /// checked reach). Only read by LeaveRule::BestDistance.
+  double goal_free_m{0.0};
 };
+
+enum class LeaveRule { Study, BestDistance };
 
 class WaterTank {
  public:
-  explicit WaterTank(const WaterTankParams& params) : params_(params) {}
+  explicit WaterTank(const WaterTankParams& params, LeaveRule rule = LeaveRule::Study)
+      : params_(params), rule_(rule) {}
 
   /// One step; returns the behaviour in force after it.
   Behaviour update(double goal_distance_m, double v_ref_mps, double dt_s, const Situation& s);
@@ -46,17 +58,24 @@ class WaterTank {
   [[nodiscard]] Behaviour behaviour() const { return behaviour_; }
   [[nodiscard]] bool switchedLastStep() const { return switched_; }
   [[nodiscard]] double goalDistanceAtSwitch() const { return e_switch_m_; }
+  /// Smallest goal distance since the last switch.
+  [[nodiscard]] double bestGoalDistance() const { return e_best_m_; }
 
   /// The qualitative selection on overflow in GoToGoalAvoid.
   [[nodiscard]] static Behaviour select(const Situation& s);
 
  private:
+  /// The follow behaviour's leave condition of this step (rule_).
+  [[nodiscard]] bool leaveFollow(double e_m, const Situation& s) const;
+
   WaterTankParams params_;
+  LeaveRule rule_{LeaveRule::Study};
   double level_{0.0};
   Behaviour behaviour_{Behaviour::GoToGoalAvoid};
   bool has_prev_{false};
   double prev_e_m_{0.0};
   double e_switch_m_{0.0};
+  double e_best_m_{0.0};
   bool switched_{false};
 };
 
