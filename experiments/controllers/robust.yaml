@@ -1,5 +1,5 @@
 # The robust IBIS controller of the world suite (docs/worlds.md): the calibrated study controller
-# (ibis_calibrated.yaml) with the robust sub-behaviour variants and options switched on.
+# (ibis_calibrated.yaml) with the robust sub-behaviour variants and the robust options switched on.
 # Same gains as ibis_calibrated.yaml (not recalibrated); only the sub-behaviour variants differ.
 control_rate_hz: 20
 semiautonomy_speed_max_mps: 1.3129159429874258
@@ -95,3 +95,20 @@ detection:
 # three speed-carrying slots (turn on the spot when the target is > 60 deg off the heading) and the
 # corridor-entry rule in the Braitenberg map (never both wheels backwards while the way ahead is clear).
 sub_behaviours: {goal_heading: study, speed: heading_aware, vfh: heading_aware, braitenberg: heading_aware}
+# The robust options (robust: section; libibis/control/src/ibis_controller.cpp, water_tank.cpp):
+# obstacle memory for the scanner's blind sectors, a stalled drive (body contact anywhere) as a
+# bumper event, the DistBug leave rule of the follow behaviours, and the overhang kept inside the
+# up-tilted rangefinder's minimum range (backing off instead of turning into it).
+robust:
+  blind_memory_s: 10
+  blind_memory_range_m: 3
+  blind_memory_merge_m: 0.15
+  contact_stop: true
+  stall_time_s: 0.5
+  stall_ratio: 0.2
+  stall_command_mps: 0.2
+  follow_leave: best_distance
+  overhang_keep: true
+  overhang_keep_band_m: 0.5
+  overhang_sweep_margin_m: 0.15
+  overhang_backoff_mps: 0.3

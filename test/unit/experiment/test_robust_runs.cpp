@@ -1,0 +1,48 @@
+// The robust controller options in closed loop (the simulated robot, sensors and platform) on
+// hand-built worlds: what the study's controller does there, and what the option changes.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "ibis/experiment/experiment_spec.h"
+#include "ibis/experiment/runner.h"
+#include "support/temp_dir.h"
+
+namespace ibis::experiment {
+namespace {
+
+const std::string kSrc = IBIS_SOURCE_DIR;
+
+/// World (start at the origin facing +x) + experiment with the calibrated controller.
+ExperimentSpec make(const test::TempDir& dir, const std::string& obstacles, const std::string& goal, double t_max_s) {
+  std::ofstream(dir.file("w.yaml")) << "name: w\nbounds: {x_min_m: -15, x_max_m: 25, y_min_m: -15, y_max_m: 15}\n"
+                                       "origin: {latitude_deg: 52.2297, longitude_deg: 21.0122, height_m: 100}\n"
+                                       "start: {x_m: 0, y_m: 0, yaw_deg: 0}\ngoal: "
+                                    << goal << "\nobstacles: " << obstacles << "\n";
+  std::ofstream(dir.file("e.yaml")) << "name: e\nworld: w.yaml\nrobot: " << kSrc << "/experiments/robots/ibis.yaml\n"
+                                    << "controller: " << kSrc << "/experiments/controllers/ibis_calibrated.yaml\n"
+                                    << "t_max_s: " << t_max_s << "\ndt_s: 0.01\nindices: {source: truth}\n"
+                                    << "runs: [{name: r, seed: 1}]\n";
+  return loadExperiment(dir.file("e.yaml"));
+}
+
+// A box right beside the rear half of the right side, the goal behind on the left: turning left
+// swings the rear half of the right side into the box. Neither bumper (front and rear faces)
+// touches it; the study's controller pushes on, blocked, until Tmax; with robust.contact_stop
+// the stalled drive is a bumper event and the robot stops at once.
+TEST(RobustRuns, SideContactIsABumperEventWithContactStop) {
+  const test::TempDir dir("robust");
+  const char* box = "[{type: box, name: b, x_m: -0.3, y_m: -0.62, length_m: 0.5, width_m: 0.36, yaw_deg: 0, height_m: 1}]";
+  ExperimentSpec spec = make(dir, box, "{x_m: -8, y_m: 6}", 8.0);
+  const RunResult study = runOne(spec, spec.runs[0], RunOutputs{});
+  EXPECT_GE(study.collisions, 1) << "the turn sweeps the side into the box";
+  EXPECT_FALSE(study.emergency_stop) << "no bumper feels a side contact";
+  spec.controller.robust.contact_stop = true;
+  const RunResult robust = runOne(spec, spec.runs[0], RunOutputs{});
+  EXPECT_GE(robust.collisions, 1);
+  EXPECT_TRUE(robust.emergency_stop) << "the stalled drive stops the pushing";
+  EXPECT_LT(robust.duration_s, 2.0);
+}
+
+}  // namespace
+}  // namespace ibis::experiment
