@@ -101,3 +101,16 @@ sub_behaviours:  # the registered variant in each sub-behaviour slot (study: the
 readings:  # parameters of the candidate readings of the study's unpublished laws (docs/readings.md)
   failure_speed_factor: 0.5  # speed variants failure_cap(_rf): V times this while a failure is detected; in [0, 1]
   failed_proximity: 1  # Braitenberg variant failed_max_proximity: the proximity a failed rangefinder reads as; in [0, 1]
+robust:  # options beyond the study (docs/worlds.md#the-robust-controller); the defaults are the study
+  blind_memory_s: 0  # keep scanner obstacle points that left its field of view this long (0: off); s in [0, 1000]
+  blind_memory_range_m: 3  # only scanner points this close to the robot are kept; m in (0, 100]
+  blind_memory_merge_m: 0.15  # a point this close to a kept one refreshes it; m in (0, 10]
+  contact_stop: false  # a stalled drive (body contact anywhere) is a bumper event: emergency stop
+  stall_time_s: 0.5  # the drive is stalled after this long ...; s in (0, 100]
+  stall_ratio: 0.2  # ... with a wheel's encoder speed below this share of its command ...; in [0, 1]
+  stall_command_mps: 0.2  # ... and the command at least this; m/s in (0, 10]
+  follow_leave: study  # leave rule of the follow behaviours: study (below the switch distance) or best_distance (DistBug); one of: study, best_distance
+  overhang_keep: false  # keep an overhang lost inside the up-tilted rangefinder's minimum range; back off instead of turning into it
+  overhang_keep_band_m: 0.5  # an overhang seen within this of the minimum range and then lost is inside it; m in [0, 100]
+  overhang_sweep_margin_m: 0.15  # a kept overhang within half-diagonal + this, ahead: no turning; m in [0, 100]
+  overhang_backoff_mps: 0.3  # backing-off speed while a kept overhang is in the turning sweep; m/s in [0, 2]

@@ -13,35 +13,38 @@ namespace {
 
 const std::string kSrc = IBIS_SOURCE_DIR;
 
-/// World (start at the origin facing +x) + experiment with the calibrated controller.
-ExperimentSpec make(const test::TempDir& dir, const std::string& obstacles, const std::string& goal, double t_max_s) {
+/// World (start at the origin facing +x) + experiment with the given controller file.
+ExperimentSpec make(const test::TempDir& dir, const std::string& obstacles, const std::string& goal, double t_max_s,
+                    const std::string& controller_file) {
   std::ofstream(dir.file("w.yaml")) << "name: w\nbounds: {x_min_m: -15, x_max_m: 25, y_min_m: -15, y_max_m: 15}\n"
                                        "origin: {latitude_deg: 52.2297, longitude_deg: 21.0122, height_m: 100}\n"
                                        "start: {x_m: 0, y_m: 0, yaw_deg: 0}\ngoal: "
                                     << goal << "\nobstacles: " << obstacles << "\n";
   std::ofstream(dir.file("e.yaml")) << "name: e\nworld: w.yaml\nrobot: " << kSrc << "/experiments/robots/ibis.yaml\n"
-                                    << "controller: " << kSrc << "/experiments/controllers/ibis_calibrated.yaml\n"
+                                    << "controller: " << kSrc << "/experiments/controllers/" << controller_file << "\n"
                                     << "t_max_s: " << t_max_s << "\ndt_s: 0.01\nindices: {source: truth}\n"
                                     << "runs: [{name: r, seed: 1}]\n";
   return loadExperiment(dir.file("e.yaml"));
 }
 
-// A box right beside the rear half of the right side, the goal behind on the left: turning left
-// swings the rear half of the right side into the box. Neither bumper (front and rear faces)
-// touches it; the study's controller pushes on, blocked, until Tmax; with robust.contact_stop
-// the stalled drive is a bumper event and the robot stops at once.
+// A box beside the rear half of the right side (5 mm gap), the goal behind on the left: the
+// robust file's heading-aware speed turns on the spot, which swings the rear half of the right
+// side into the box's corner. The contact is on the side, between the bumper strips of the front
+// and rear faces: without robust.contact_stop the robot pushes on, blocked, until Tmax; with it
+// the stalled drive is a bumper event and the robot stops within a second.
 TEST(RobustRuns, SideContactIsABumperEventWithContactStop) {
   const test::TempDir dir("robust");
-  const char* box = "[{type: box, name: b, x_m: -0.3, y_m: -0.62, length_m: 0.5, width_m: 0.36, yaw_deg: 0, height_m: 1}]";
-  ExperimentSpec spec = make(dir, box, "{x_m: -8, y_m: 6}", 8.0);
-  const RunResult study = runOne(spec, spec.runs[0], RunOutputs{});
-  EXPECT_GE(study.collisions, 1) << "the turn sweeps the side into the box";
-  EXPECT_FALSE(study.emergency_stop) << "no bumper feels a side contact";
+  const char* box = "[{type: box, name: b, x_m: -0.25, y_m: -0.62, length_m: 0.5, width_m: 0.36, yaw_deg: 0, height_m: 1}]";
+  ExperimentSpec spec = make(dir, box, "{x_m: -8, y_m: 6}", 8.0, "robust.yaml");
+  spec.controller.robust.contact_stop = false;
+  const RunResult pushing = runOne(spec, spec.runs[0], RunOutputs{});
+  EXPECT_GE(pushing.collisions, 1) << "the turn sweeps the side into the box";
+  EXPECT_FALSE(pushing.emergency_stop) << "no bumper feels a side contact";
   spec.controller.robust.contact_stop = true;
-  const RunResult robust = runOne(spec, spec.runs[0], RunOutputs{});
-  EXPECT_GE(robust.collisions, 1);
-  EXPECT_TRUE(robust.emergency_stop) << "the stalled drive stops the pushing";
-  EXPECT_LT(robust.duration_s, 2.0);
+  const RunResult stopped = runOne(spec, spec.runs[0], RunOutputs{});
+  EXPECT_GE(stopped.collisions, 1);
+  ASSERT_TRUE(stopped.emergency_stop) << "the stalled drive stops the pushing";
+  EXPECT_LT(stopped.stopped_at_s, 1.5);
 }
 
 }  // namespace
