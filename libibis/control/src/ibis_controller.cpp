@@ -391,7 +391,11 @@ void IbisController::decideBehaviour(const ControllerInput& in, StepContext& ctx
   s.goal_bearing_clear = bearingClear(ctx.goal_bearing_rad, ctx.goal_distance_m, ctx.scanner_ok);
   s.speed_mps = in.speed_mps;
   if (!ctx.scanner_ok) s.obstacle_side = nearestHazardSide();
-  if (params_.robust.follow_leave != "study") s.goal_free_m = freeAlong(ctx.goal_bearing_rad, ctx.goal_distance_m);
+  // The free distance toward the goal counts only where the scanner looks: beside the robot (the
+  // goal abeam of a followed wall) nothing is seen, and "nothing seen" is not "free".
+  if (params_.robust.follow_leave != "study" && ctx.scanner_ok &&
+      std::fabs(wrapAngle(ctx.goal_bearing_rad - build_.scanner.mount.yaw_rad)) <= 0.5 * build_.scanner.fov_rad)
+    s.goal_free_m = freeAlong(ctx.goal_bearing_rad, std::min(ctx.goal_distance_m, params_.water_tank.clear_check_distance_m));
   const Behaviour beh =
       tank_.update(ctx.goal_distance_m, ctx.v_cap_mps * goalSpeedFactor(ctx.goal_distance_m, params_.speed), ctx.dt_s, s);
   out.behaviour = beh;
