@@ -91,10 +91,12 @@ detection:
   startup_timeout_s: 0
   latch_after_out_of_envelope: 0
   recovery_valid_samples: 0
-# The robust variants (libibis/control/src/sub_behaviours_robust.cpp): heading-aware speed in the
-# three speed-carrying slots (turn on the spot when the target is > 60 deg off the heading) and the
-# corridor-entry rule in the Braitenberg map (never both wheels backwards while the way ahead is clear).
-sub_behaviours: {goal_heading: study, speed: heading_aware, vfh: heading_aware, braitenberg: heading_aware}
+# The robust variants (libibis/control/src/sub_behaviours_robust.cpp): goal_aware = heading-aware
+# speed in the three speed-carrying slots (turn on the spot when the target is > 60 deg off the
+# heading), the corridor-entry rule in the Braitenberg map (never both wheels backwards while the way
+# ahead is clear), and nothing beyond the goal counts (the speed law's obstacle, the VFH histogram,
+# the Braitenberg map's convex hazards).
+sub_behaviours: {goal_heading: study, speed: goal_aware, vfh: goal_aware, braitenberg: goal_aware}
 # The robust options (robust: section; libibis/control/src/ibis_controller.cpp, water_tank.cpp):
 # obstacle memory for the scanner's blind sectors, a stalled drive (body contact anywhere) as a
 # bumper event, the DistBug leave rule of the follow behaviours, and the overhang kept inside the

@@ -65,11 +65,25 @@ void Braitenberg::classify(const std::vector<RangeReading>& readings, const std:
   result_ = r;
 }
 
+WheelSpeeds Braitenberg::law(double v_share_mps, double slow, double left, double right) const {
+  const double v = v_share_mps * std::max(0.0, 1.0 - slow);
+  return {v - params_.turn_speed_mps * std::min(1.0, left), v - params_.turn_speed_mps * std::min(1.0, right)};
+}
+
 const BraitenbergResult& Braitenberg::wheels(double v_share_mps) {
-  const double v = v_share_mps * result_.speed_factor;
-  result_.u.left_mps = v - params_.turn_speed_mps * std::min(1.0, sum_left_);
-  result_.u.right_mps = v - params_.turn_speed_mps * std::min(1.0, sum_right_);
+  result_.u = law(v_share_mps, sum_slow_, sum_left_, sum_right_);
   return result_;
+}
+
+WheelSpeeds Braitenberg::wheelsWithin(double v_share_mps, double max_horizontal_m) const {
+  double slow = 0.0, left = 0.0, right = 0.0;
+  for (std::size_t k = 0; k < geometry_.size(); ++k) {
+    if (hazards_[k].kind == HazardKind::Convex && hazards_[k].horizontal_m > max_horizontal_m) continue;
+    slow += slow_[k] * proximity_[k];
+    left += left_[k] * proximity_[k];
+    right += right_[k] * proximity_[k];
+  }
+  return law(v_share_mps, slow, left, right);
 }
 
 }  // namespace ibis::control

@@ -17,6 +17,8 @@
 //    until the faster one is at 0, which keeps the turn and drops the reversing.
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "ibis/control/braitenberg.h"
 #include "ibis/control/speed.h"
@@ -31,6 +33,8 @@ constexpr double kTurnOnSpotAngle_rad = 60.0 * kPi / 180.0;
 /// Turning on the spot sweeps the body's corners out to its half-diagonal: only with this much
 /// footprint clearance to every obstacle point (seen or remembered); closer, the study's law.
 constexpr double kSpinClearance_m = 0.6;
+/// Goal-aware speed: an obstacle this far beyond the front of the robot standing at the goal is ignored.
+constexpr double kBeyondGoalMargin_m = 0.25;
 
 /// The heading-aware factor f of the target direction (relative to the heading).
 double headingFactor(const StepContext& ctx, const SensorSuiteSpec& build) {
@@ -47,6 +51,30 @@ class HeadingAwareSpeed final : public SubBehaviour {
   void prepare(StepContext& ctx) override {
     // V itself as the study's law computes it (the WaterTank and the other slots read it).
     ctx.speed_mps = studySpeed(ctx, params_.speed, build_);
+  }
+  WheelSpeeds wheels(const StepContext& ctx, ControllerOutput&) override {
+    return speedWheels(ctx.speed_mps * headingFactor(ctx, build_), params_.speed);
+  }
+
+ private:
+  const ControllerParams& params_;
+  const SensorSuiteSpec& build_;
+};
+
+/// HeadingAwareSpeed whose obstacle factor ignores an obstacle in the path corridor beyond the
+/// goal (farther than the goal distance + the half-length + kBeyondGoalMargin_m: the front stops
+/// short of it at the goal, where the goal factor has already slowed the robot to a crawl). The study's law slows for the end wall of a dead-end corridor behind the goal, and
+/// with the goal factor on top the robot crawls to a standstill short of the goal.
+class GoalAwareSpeed final : public SubBehaviour {
+ public:
+  explicit GoalAwareSpeed(const SubBehaviourResources& r) : params_(r.params), build_(r.build) {}
+  void prepare(StepContext& ctx) override {
+    const SpeedParams& p = params_.speed;
+    const double c_near_m = speedPerception(ctx, p, build_);
+    const double d_m = ctx.nearest_obstacle_m > ctx.goal_distance_m + build_.body.halfLength_m() + kBeyondGoalMargin_m
+                           ? std::numeric_limits<double>::infinity()
+                           : ctx.nearest_obstacle_m;
+    ctx.speed_mps = speedLaw(ctx.goal_distance_m, d_m, c_near_m, ctx.v_cap_mps, p);
   }
   WheelSpeeds wheels(const StepContext& ctx, ControllerOutput&) override {
     return speedWheels(ctx.speed_mps * headingFactor(ctx, build_), params_.speed);
@@ -74,12 +102,46 @@ class HeadingAwareVfh final : public SubBehaviour {
   Vfh& vfh_;
 };
 
+/// HeadingAwareVfh whose histogram ignores what lies beyond the goal: a point farther from the
+/// robot than the goal distance plus the enlargement radius cannot be met on the way to the goal.
+/// The study's window (d_max, 6 m) puts the end wall of a dead-end corridor 1.2 m behind the goal
+/// into the goal direction, and the robot steers into the side walls instead of driving on.
+class GoalAwareVfh final : public SubBehaviour {
+ public:
+  explicit GoalAwareVfh(const SubBehaviourResources& r) : params_(r.params), build_(r.build), vfh_(r.vfh) {
+    near_.reserve(static_cast<std::size_t>(build_.scanner.beams) + 1024);
+  }
+  WheelSpeeds wheels(const StepContext& ctx, ControllerOutput& out) override {
+    if (!ctx.scanner_ok) return {};
+    const double window_m = ctx.goal_distance_m + params_.vfh.robot_radius_m + params_.vfh.safety_distance_m;
+    near_.clear();
+    for (std::size_t i = 0; i < ctx.n_vfh; ++i)
+      if (ctx.points[i].squaredNorm() <= window_m * window_m) near_.push_back(ctx.points[i]);
+    const VfhResult& r = vfh_.updatePoints(near_.data(), near_.size(), ctx.target_rad, ctx.input.X_WB_estimate.yaw_rad);
+    out.vfh_direction_rad = r.direction_rad;
+    out.vfh_blocked = r.blocked;
+    return vfhWheels(r, ctx.avoidSpeed_mps(params_.speed) * headingFactor(ctx, build_), ctx.track_eff_m);
+  }
+
+ private:
+  const ControllerParams& params_;
+  const SensorSuiteSpec& build_;
+  Vfh& vfh_;
+  std::vector<Vec2> near_;  ///< the points inside the goal window (reserved: no allocation per step)
+};
+
+/// goal_aware: convex hazards farther (horizontally, from their rangefinder) than the goal distance
+/// + kBeyondGoalMargin_m cannot be met on the way to the goal and do not count: the study's map
+/// brakes with a fixed turn speed on every wall within 10 m, which stops a slow robot short of a
+/// goal between two walls.
 class HeadingAwareBraitenberg final : public SubBehaviour {
  public:
-  explicit HeadingAwareBraitenberg(const SubBehaviourResources& r)
-      : params_(r.params), build_(r.build), braitenberg_(r.braitenberg) {}
+  HeadingAwareBraitenberg(const SubBehaviourResources& r, bool goal_aware)
+      : params_(r.params), build_(r.build), braitenberg_(r.braitenberg), goal_aware_(goal_aware) {}
   WheelSpeeds wheels(const StepContext& ctx, ControllerOutput&) override {
-    WheelSpeeds u = braitenberg_.wheels(ctx.avoidSpeed_mps(params_.speed) * headingFactor(ctx, build_)).u;
+    const double v_share = ctx.avoidSpeed_mps(params_.speed) * headingFactor(ctx, build_);
+    WheelSpeeds u = goal_aware_ ? braitenberg_.wheelsWithin(v_share, ctx.goal_distance_m + kBeyondGoalMargin_m)
+                                : braitenberg_.wheels(v_share).u;
     const bool corridor_clear = ctx.nearest_obstacle_m > params_.speed.obstacle_stop_distance_m;
     if (corridor_clear && u.left_mps < 0.0 && u.right_mps < 0.0) {
       const double lift = -std::max(u.left_mps, u.right_mps);
@@ -93,6 +155,7 @@ class HeadingAwareBraitenberg final : public SubBehaviour {
   const ControllerParams& params_;
   const SensorSuiteSpec& build_;
   Braitenberg& braitenberg_;
+  bool goal_aware_;
 };
 
 }  // namespace
@@ -100,11 +163,17 @@ class HeadingAwareBraitenberg final : public SubBehaviour {
 void registerRobustVariants(SubBehaviourRegistry& reg) {
   reg.add(Slot::Speed, "heading_aware", "study V; its forward share scaled to 0 as the target goes 60 deg off the heading",
           factoryOf<HeadingAwareSpeed>());
+  reg.add(Slot::Speed, "goal_aware", "heading_aware V whose obstacle factor ignores an obstacle beyond the goal",
+          factoryOf<GoalAwareSpeed>());
   reg.add(Slot::Vfh, "heading_aware", "study VFH+; forward share scaled to 0 as the target goes 60 deg off the heading",
           factoryOf<HeadingAwareVfh>());
+  reg.add(Slot::Vfh, "goal_aware", "heading_aware VFH+ whose histogram ignores points beyond the goal distance + enlargement",
+          factoryOf<GoalAwareVfh>());
   reg.add(Slot::Braitenberg, "heading_aware",
           "study map; forward share heading-aware, never both wheels backwards while the path corridor is clear",
-          factoryOf<HeadingAwareBraitenberg>());
+          factoryOf<HeadingAwareBraitenberg>(false));
+  reg.add(Slot::Braitenberg, "goal_aware", "heading_aware map without the convex hazards beyond the goal distance",
+          factoryOf<HeadingAwareBraitenberg>(true));
 }
 
 }  // namespace ibis::control

@@ -174,3 +174,31 @@ TEST(BraitenbergTest, WeightOverridesByNameAndUnknownNames) {
     EXPECT_NE(std::string(e.what()).find("ctrl.yaml:9: braitenberg.sensors.XX"), std::string::npos);
   }
 }
+
+// wheelsWithin (the goal-aware variant): a convex hazard farther than the limit is dropped from the
+// map, one within it counts as in wheels(); result() is left as classify() and wheels() made it.
+TEST(BraitenbergTest, WheelsWithinDropsOnlyConvexHazardsBeyondTheLimit) {
+  BraitenbergParams p;
+  Braitenberg br(p, test::ibisBuild().rangefinders);
+  auto rd = groundReadings();
+  rd[test::kFR] = echo(1.5);
+  const WheelSpeeds all = br.update(rd, {}, kShare).u;
+  const double h = br.hazard(test::kFR).horizontal_m;
+  ASSERT_EQ(br.hazard(test::kFR).kind, HazardKind::Convex);
+  const WheelSpeeds within = br.wheelsWithin(kShare, h + 0.01);
+  EXPECT_DOUBLE_EQ(within.left_mps, all.left_mps);
+  EXPECT_DOUBLE_EQ(within.right_mps, all.right_mps);
+  const WheelSpeeds beyond = br.wheelsWithin(kShare, h - 0.01);
+  EXPECT_DOUBLE_EQ(beyond.left_mps, kShare) << "nothing else is seen: the free-field command";
+  EXPECT_DOUBLE_EQ(beyond.right_mps, kShare);
+  EXPECT_DOUBLE_EQ(br.result().u.left_mps, all.left_mps) << "result() unchanged";
+  // A hole counts at any limit.
+  rd = groundReadings();
+  rd[test::kFL] = echo(groundRange(0.50, 7.0) + 2.0);
+  const WheelSpeeds hole = br.update(rd, {}, kShare).u;
+  ASSERT_EQ(br.hazard(test::kFL).kind, HazardKind::Concave);
+  const WheelSpeeds hole_within = br.wheelsWithin(kShare, 0.0);
+  EXPECT_DOUBLE_EQ(hole_within.left_mps, hole.left_mps);
+  EXPECT_DOUBLE_EQ(hole_within.right_mps, hole.right_mps);
+  EXPECT_LT(hole.right_mps, kShare);
+}

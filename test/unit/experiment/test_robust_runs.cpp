@@ -47,5 +47,29 @@ TEST(RobustRuns, SideContactIsABumperEventWithContactStop) {
   EXPECT_LT(stopped.stopped_at_s, 1.5);
 }
 
+// A straight dead-end corridor 2.8 m wide, the goal 1.2 m before its end wall. The study's laws
+// see the end wall behind the goal: the VFH puts it into the goal direction, the speed law slows
+// for it, the Braitenberg map brakes on the side walls with a fixed turn speed; with the
+// heading-aware variants the robot crawls to a standstill short of the goal. The goal-aware
+// variants ignore what lies beyond the goal and arrive, without touching a wall.
+TEST(RobustRuns, GoalAwareVariantsReachAGoalBeforeADeadEnd) {
+  const test::TempDir dir("robust");
+  const char* corridor =
+      "[{type: box, name: l, x_m: 2.3, y_m: 1.55, length_m: 7.6, width_m: 0.3, height_m: 1.2},"
+      " {type: box, name: r, x_m: 2.3, y_m: -1.55, length_m: 7.6, width_m: 0.3, height_m: 1.2},"
+      " {type: box, name: back, x_m: -1.35, y_m: 0, length_m: 0.3, width_m: 3.4, height_m: 1.2},"
+      " {type: box, name: end, x_m: 5.94, y_m: 0, length_m: 0.3, width_m: 3.4, height_m: 1.2}]";
+  ExperimentSpec spec = make(dir, corridor, "{x_m: 4.59, y_m: 0}", 40.0, "robust.yaml");
+  spec.controller.sub_behaviours = {"study", "heading_aware", "heading_aware", "heading_aware"};
+  const RunResult heading_aware = runOne(spec, spec.runs[0], RunOutputs{});
+  EXPECT_FALSE(heading_aware.indices.reached);
+  EXPECT_GT(heading_aware.final_goal_distance_m, 1.0) << "stalled well short of the goal";
+  spec.controller.sub_behaviours = {"study", "goal_aware", "goal_aware", "goal_aware"};
+  const RunResult goal_aware = runOne(spec, spec.runs[0], RunOutputs{});
+  EXPECT_TRUE(goal_aware.indices.reached);
+  EXPECT_EQ(goal_aware.collisions, 0);
+  EXPECT_FALSE(goal_aware.emergency_stop);
+}
+
 }  // namespace
 }  // namespace ibis::experiment

@@ -44,6 +44,9 @@ class Braitenberg {
   /// wheel speeds for the forward speed sigma V (the controller needs the hazards to find V).
   void classify(const std::vector<RangeReading>& readings, const std::vector<bool>& failed);
   const BraitenbergResult& wheels(double v_share_mps);
+  /// The same map over the hazards of the last classify() without the convex ones farther than
+  /// max_horizontal_m (holes and overhangs always count); result() is not changed.
+  [[nodiscard]] WheelSpeeds wheelsWithin(double v_share_mps, double max_horizontal_m) const;
 
   [[nodiscard]] const BraitenbergResult& result() const { return result_; }
   [[nodiscard]] int sensors() const { return static_cast<int>(geometry_.size()); }
@@ -56,6 +59,9 @@ class Braitenberg {
   [[nodiscard]] double rightWeight(int k) const { return right_[static_cast<std::size_t>(k)]; }
 
  private:
+  /// u_L = sigma V max(0, 1 - slow) - turn_speed min(1, left); u_R likewise with right.
+  [[nodiscard]] WheelSpeeds law(double v_share_mps, double slow, double left, double right) const;
+
   BraitenbergParams params_;
   RangeClassifyParams classify_;
   std::vector<RangefinderGeometry> geometry_;
