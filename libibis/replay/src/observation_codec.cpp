@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "ibis/replay/scan_resample.h"
 
@@ -18,6 +19,17 @@ namespace ibis::replay {
 namespace {
 
 using namespace mrpt::obs;
+
+/// CActionRobotMovement2D::hasVelocities as a well-defined read. MRPT 2.5.8 deserializes the flag
+/// as a raw byte, and an old log can leave a byte other than 0 or 1 in it (90 in mrpt-common's
+/// laser log, found by UndefinedBehaviorSanitizer); loading that as a bool is undefined
+/// behaviour. Its object representation is read instead, and only a 1 trusts the velocities.
+bool hasVelocities(const CActionRobotMovement2D& a) {
+  unsigned char byte = 0;
+  static_assert(sizeof(a.hasVelocities) == 1, "a bool of one byte");
+  std::memcpy(&byte, &a.hasVelocities, 1);
+  return byte == 1;
+}
 
 RecordedScan recordedScan(const CObservation2DRangeScan& s) {
   RecordedScan r;
@@ -135,7 +147,7 @@ int ObservationCodec::decodeAction(const CActionRobotMovement2D& a, double t_s, 
     const mrpt::poses::CPose2D d = a.poseChange->getMeanVal();
     action_odometry_ = action_odometry_ * Pose2{d.x(), d.y(), d.phi()};
     std::optional<std::pair<double, double>> vo;
-    if (a.hasVelocities) vo = std::make_pair(a.velocityLocal.vx, a.velocityLocal.omega);
+    if (hasVelocities(a)) vo = std::make_pair(a.velocityLocal.vx, a.velocityLocal.omega);
     out.push_back({b.id, odometryFrom(action_odometry_, t_s, vo)});
     ++taken;
   }

@@ -3,6 +3,8 @@
 // values that were put in.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include "support/temp_dir.h"
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/obs/CActionCollection.h>
@@ -132,7 +134,8 @@ void checkObservation(const CObservation& o, const SensorSuiteSpec& spec, double
     EXPECT_DOUBLE_EQ(f.longitude_degrees, 21.0122 - 2e-6 * t);
     EXPECT_DOUBLE_EQ(f.altitude_meters, 100.5);
     EXPECT_EQ(f.fix_quality, 1);
-    EXPECT_EQ(f.satellitesUsed, 9u);
+    const std::uint32_t satellites = f.satellitesUsed;  // a packed field: no reference to it (misaligned)
+    EXPECT_EQ(satellites, 9u);
     EXPECT_TRUE(f.thereis_HDOP);
     EXPECT_FLOAT_EQ(f.HDOP, 0.9f);
     // t = 3725.25 s after the UTC-midnight epoch is 01:02:05.25
