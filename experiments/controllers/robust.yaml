@@ -22,7 +22,7 @@
 #   vmax_mps: -0.0787 -> -0.0212
 #   vmean_mps: -0.1650 -> -0.0285
 #   collisions: +0.0000 -> +0.0000
-# cost 0.5 sum r^2: 0.052480 -> 0.002803 (best of 4 starts: start 3; 4287 closed-loop runs)
+# cost 0.5 sum r^2: 0.052480 -> 0.002803 (best of 4 starts: start 3; 4482 closed-loop runs)
 # every other value is the base controller's.
 control_rate_hz: 20
 semiautonomy_speed_max_mps: 1.3134467462248156
@@ -135,3 +135,5 @@ robust:
   overhang_keep_band_m: 0.5
   overhang_sweep_margin_m: 0.15
   overhang_backoff_mps: 0.3
+  deadlock_follow: true
+  deadlock_clearance_m: 2

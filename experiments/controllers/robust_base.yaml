@@ -101,7 +101,8 @@ detection:
 sub_behaviours: {goal_heading: study, speed: goal_aware, vfh: goal_aware, braitenberg: goal_aware}
 # The robust options (robust: section; libibis/control/src/ibis_controller.cpp, water_tank.cpp):
 # obstacle memory for the scanner's blind sectors, a stalled drive (body contact anywhere) as a
-# bumper event, the DistBug leave rule of the follow behaviours, and the overhang kept inside the
+# bumper event, the DistBug leave rule of the follow behaviours, a deadlock (an overflow with
+# nothing ahead) followed on the nearest obstacle's side, and the overhang kept inside the
 # up-tilted rangefinder's minimum range (backing off instead of turning into it).
 robust:
   blind_memory_s: 10
@@ -112,6 +113,8 @@ robust:
   stall_ratio: 0.2
   stall_command_mps: 0.2
   follow_leave: best_distance
+  deadlock_follow: true
+  deadlock_clearance_m: 2
   overhang_keep: true
   overhang_keep_band_m: 0.5
   overhang_sweep_margin_m: 0.15

@@ -367,7 +367,7 @@ void IbisController::perceive(const ControllerInput& in, const SensorFrame* fram
   n_vfh_ = n_scan_ + memory_.size();  // scanner beams + remembered holes/overhangs
 }
 
-int IbisController::nearestHazardSide() const {
+int IbisController::nearestHazardSide(double* clearance_m) const {
   // The rangefinder-only robot may have stalled beside an obstacle the goal lies behind (a side
   // echo): the goal bearing then names the wrong side to follow it on. Use the nearest hazard's side.
   const double hl = build_.body.halfLength_m(), hw = build_.body.halfWidth_m();
@@ -381,6 +381,7 @@ int IbisController::nearestHazardSide() const {
       side = p.y() >= 0.0 ? 1 : -1;
     }
   }
+  if (clearance_m != nullptr) *clearance_m = best;
   return side;
 }
 
@@ -391,6 +392,14 @@ void IbisController::decideBehaviour(const ControllerInput& in, StepContext& ctx
   s.goal_bearing_clear = bearingClear(ctx.goal_bearing_rad, ctx.goal_distance_m, ctx.scanner_ok);
   s.speed_mps = in.speed_mps;
   if (!ctx.scanner_ok) s.obstacle_side = nearestHazardSide();
+  if (params_.robust.deadlock_follow && !s.obstacle_ahead) {
+    double clearance_m = 0.0;
+    const int side = nearestHazardSide(&clearance_m);
+    if (clearance_m < params_.robust.deadlock_clearance_m) {  // something to follow beside the robot
+      s.obstacle_ahead = true;
+      s.obstacle_side = side;
+    }
+  }
   // The free distance toward the goal counts only where the scanner looks: beside the robot (the
   // goal abeam of a followed wall) nothing is seen, and "nothing seen" is not "free".
   if (params_.robust.follow_leave != "study" && ctx.scanner_ok &&

@@ -197,6 +197,8 @@ std::vector<io::Field<P>> robustRows() {
       real<P>(IBIS_FIELD(P, robust.overhang_keep_band_m), "m", dist, "an overhang seen within this of the minimum range and then lost is inside it"),
       real<P>(IBIS_FIELD(P, robust.overhang_sweep_margin_m), "m", dist, "a kept overhang within half-diagonal + this, ahead: no turning"),
       real<P>(IBIS_FIELD(P, robust.overhang_backoff_mps), "m/s", Range::closed(0, 2), "backing-off speed while a kept overhang is in the turning sweep"),
+      boolean<P>(IBIS_FIELD(P, robust.deadlock_follow), "an overflow with nothing ahead follows the nearest obstacle on its side (the study stays in goal-seeking)"),
+      real<P>(IBIS_FIELD(P, robust.deadlock_clearance_m), "m", Range::above(0, 100), "... if one is within this of the footprint"),
   };
 }
 #undef IBIS_WEIGHTS

@@ -277,3 +277,32 @@ TEST(RobustOptions, OverhangLostInsideTheMinimumRangeIsKeptAndTheRobotBacksOff) 
     }
   }
 }
+
+// 5. A deadlock: the robot makes no progress (held in place) with nothing in the path corridor
+// ahead and an obstacle beside it on the left (seen by the side rangefinder only). The tank
+// overflows; the study stays in goal-seeking (nothing ahead to follow), with robust.deadlock_follow
+// the robot follows the obstacle beside it, on its own side.
+TEST(RobustOptions, DeadlockFollowsTheObstacleBesideTheRobot) {
+  const std::vector<Cylinder> beside{{Vec2(0.0, 1.6), 0.3, 1.0}};
+  for (const bool option : {false, true}) {
+    Fixture fx;
+    fx.params.robust.deadlock_follow = option;
+    fx.in.goal_W = Vec2(20.0, 0.0);
+    IbisController ctrl(fx.params, fx.build);
+    Behaviour last = Behaviour::GoToGoalAvoid;
+    bool overflowed = false;
+    double prev_level = 0.0;
+    for (int k = 0; k <= 600 && last == Behaviour::GoToGoalAvoid; ++k) {
+      const ControllerOutput out = fx.stepAt(ctrl, Pose2{}, 0.05 * k, beside);
+      overflowed = overflowed || out.water_tank_level < prev_level;  // emptied on an overflow
+      prev_level = out.water_tank_level;
+      last = out.behaviour;
+    }
+    if (option) {
+      EXPECT_EQ(last, Behaviour::FollowObstacleLeft);
+    } else {
+      EXPECT_TRUE(overflowed) << "the tank filled and overflowed";
+      EXPECT_EQ(last, Behaviour::GoToGoalAvoid) << "nothing ahead: the study keeps seeking the goal";
+    }
+  }
+}

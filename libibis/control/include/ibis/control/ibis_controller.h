@@ -119,8 +119,9 @@ class IbisController {
   bool updateMode(const ControllerInput& in, double goal_distance_m, ControllerOutput& out);
   /// Fills points_ (scanner obstacle beams, remembered and live rangefinder hazards), n_scan_, n_vfh_.
   void perceive(const ControllerInput& in, const SensorFrame* frame, bool scanner_ok);
-  /// Side (+1 left, -1 right, 0 none) of the nearest obstacle point beside or ahead of the body.
-  [[nodiscard]] int nearestHazardSide() const;
+  /// Side (+1 left, -1 right, 0 none) of the nearest obstacle point beside or ahead of the body;
+  /// its clearance to the footprint in *clearance_m when given (inf: none).
+  [[nodiscard]] int nearestHazardSide(double* clearance_m = nullptr) const;
   /// The WaterTank's composite behaviour, its weights and the target direction of sub-behaviours 1 and 3.
   void decideBehaviour(const ControllerInput& in, StepContext& ctx, ControllerOutput& out);
   /// u = sum_j c_j u_j, each wheel within the semiautonomy cap (both scaled together).

@@ -227,6 +227,12 @@ struct RobustParams {
   double overhang_keep_band_m{0.5};
   double overhang_sweep_margin_m{0.15};
   double overhang_backoff_mps{0.3};
+  /// A WaterTank overflow in goal-seeking with nothing in the path corridor ahead is a deadlock
+  /// (the goal heading and the avoidance cancel, e.g. the goal behind a ditch beside the robot):
+  /// the study stays in goal-seeking (nothing ahead to follow). With the option, an obstacle
+  /// point within deadlock_clearance_m of the footprint is followed, on its own side.
+  bool deadlock_follow{false};
+  double deadlock_clearance_m{2.0};
 };
 
 struct ControllerParams {
