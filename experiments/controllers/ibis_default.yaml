@@ -114,3 +114,5 @@ robust:  # options beyond the study (docs/worlds.md#the-robust-controller); the 
   overhang_keep_band_m: 0.5  # an overhang seen within this of the minimum range and then lost is inside it; m in [0, 100]
   overhang_sweep_margin_m: 0.15  # a kept overhang within half-diagonal + this, ahead: no turning; m in [0, 100]
   overhang_backoff_mps: 0.3  # backing-off speed while a kept overhang is in the turning sweep; m/s in [0, 2]
+  deadlock_follow: false  # an overflow with nothing ahead follows the nearest obstacle on its side (the study stays in goal-seeking)
+  deadlock_clearance_m: 2  # ... if one is within this of the footprint; m in (0, 100]
