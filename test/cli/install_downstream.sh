@@ -13,7 +13,11 @@ for f in lib/cmake/ibis/ibisConfig.cmake include/ibis/control/sub_behaviour.h in
   [ -e "$tmp/prefix/$f" ] || { echo "FAIL: not installed: $f"; exit 1; }
 done
 gen=(); command -v ninja > /dev/null && gen=(-G Ninja)
-cmake -S "$SRC/examples/downstream" -B "$tmp/build" "${gen[@]}" -DCMAKE_PREFIX_PATH="$tmp/prefix" > "$tmp/configure.log" 2>&1 \
+# The installed static libraries carry the build's instrumentation (scripts/sanitize.sh builds
+# with -fsanitize=...): the downstream project is built with the same compiler and linker flags.
+cache_value() { sed -n "s/^$1:[A-Z]*=//p" "$BUILD/CMakeCache.txt"; }
+flags=(-DCMAKE_CXX_FLAGS="$(cache_value CMAKE_CXX_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(cache_value CMAKE_EXE_LINKER_FLAGS)")
+cmake -S "$SRC/examples/downstream" -B "$tmp/build" "${gen[@]}" "${flags[@]}" -DCMAKE_PREFIX_PATH="$tmp/prefix" > "$tmp/configure.log" 2>&1 \
   || { echo "FAIL: configure the downstream project"; cat "$tmp/configure.log"; exit 1; }
 cmake --build "$tmp/build" > "$tmp/build.log" 2>&1 || { echo "FAIL: build the downstream project"; tail -30 "$tmp/build.log"; exit 1; }
 # Run it from elsewhere: it must find the installed experiment files by itself.

@@ -11,6 +11,7 @@
 #include <zlib.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -22,6 +23,11 @@
 #include "support/fuzz_message.h"
 #include "support/memory_limit.h"
 #include "support/temp_dir.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+#include <sys/wait.h>
+#include <unistd.h>
+#endif
 
 namespace ibis {
 namespace {
@@ -78,6 +84,62 @@ int iterations() {
   return std::max(1, (e != nullptr ? std::atoi(e) : 150) / 3);
 }
 
+/// What reading one mutant gave.
+struct Outcome {
+  enum Kind { Valid, Refused, OutOfMemory, Failed } kind{Failed};
+  std::string what;  ///< the ConfigError's message, or what failed
+};
+
+Outcome readInThisProcess(const std::string& path) {
+  try {
+    (void)inputs::validateFile(path);
+    return {Outcome::Valid, ""};
+  } catch (const ConfigError& e) {
+    return {Outcome::Refused, e.what()};
+  } catch (const std::exception& e) {
+    return {Outcome::Failed, std::string("not a ConfigError: ") + e.what()};
+  }
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+/// Under AddressSanitizer a failed allocation aborts the process (its operator new does not throw
+/// bad_alloc) and no address-space limit can be set (it reserves terabytes of shadow memory). Each
+/// mutant is read in a forked child instead; scripts/sanitize.sh caps single allocations
+/// (max_allocation_size_mb). A child ended by AddressSanitizer's out-of-memory report is what
+/// bad_alloc is in the normal build, a refusal of the log; any other report, signal or exit fails.
+Outcome readIsolated(const std::string& path, const std::string& report_path) {
+  int fds[2];
+  if (::pipe(fds) != 0) return {Outcome::Failed, "pipe failed"};
+  const pid_t pid = ::fork();
+  if (pid < 0) return {Outcome::Failed, "fork failed"};
+  if (pid == 0) {
+    ::close(fds[0]);
+    if (std::freopen(report_path.c_str(), "w", stderr) == nullptr) ::_exit(3);
+    ::alarm(300);  // a reader that never ends
+    const Outcome o = readInThisProcess(path);
+    const std::string msg = std::string(1, static_cast<char>('0' + o.kind)) + o.what;
+    ssize_t ignored = ::write(fds[1], msg.data(), msg.size());
+    (void)ignored;
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string msg;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) msg.append(buf, static_cast<std::size_t>(n));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !msg.empty())
+    return {static_cast<Outcome::Kind>(msg[0] - '0'), msg.substr(1)};
+  std::ifstream in(report_path);
+  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* oom : {"allocation-size-too-big", "out-of-memory", "rss-limit-exceeded"})
+    if (report.find(std::string("SUMMARY: AddressSanitizer: ") + oom) != std::string::npos)
+      return {Outcome::OutOfMemory, oom};
+  return {Outcome::Failed, "the reader died (status " + std::to_string(status) + "):\n" + report.substr(0, 4000)};
+}
+#endif
+
 TEST(FuzzRawlog, OnlyValidOrAConfigError) {
   if (!fs::exists(kStockLog)) GTEST_SKIP() << kStockLog << " missing (Debian package mrpt-common)";
   const std::string plain = gunzip(kStockLog);
@@ -99,19 +161,25 @@ TEST(FuzzRawlog, OnlyValidOrAConfigError) {
     const std::string path = tmp.file(std::to_string(it) + ".rawlog");
     if (it % 4 == 3) writeGzip(path, m);
     else std::ofstream(path, std::ios::binary) << m;
-    try {
-      (void)inputs::validateFile(path);
-      ++valid;
-    } catch (const ConfigError& e) {
-      ++refused;
-      const std::string what = e.what();
-      test::expectOneLineMessage(what, it);
-      EXPECT_NE(what.find(path), std::string::npos) << "message does not name the file: " << what;
-    } catch (const std::exception& e) {
-      ADD_FAILURE() << "rawlog mutant " << it << ": not a ConfigError: " << e.what();
-      if (const char* keep = std::getenv("IBIS_FUZZ_KEEP"))
-        fs::copy_file(path, fs::path(keep) / ("rawlog_" + std::to_string(it) + ".rawlog"),
-                      fs::copy_options::overwrite_existing);
+#if defined(__SANITIZE_ADDRESS__)
+    const Outcome o = readIsolated(path, tmp.file("report.txt"));
+#else
+    const Outcome o = readInThisProcess(path);
+#endif
+    switch (o.kind) {
+      case Outcome::Valid: ++valid; break;
+      case Outcome::OutOfMemory: ++refused; break;
+      case Outcome::Refused:
+        ++refused;
+        test::expectOneLineMessage(o.what, it);
+        EXPECT_NE(o.what.find(path), std::string::npos) << "message does not name the file: " << o.what;
+        break;
+      case Outcome::Failed:
+        ADD_FAILURE() << "rawlog mutant " << it << ": " << o.what;
+        if (const char* keep = std::getenv("IBIS_FUZZ_KEEP"))
+          fs::copy_file(path, fs::path(keep) / ("rawlog_" + std::to_string(it) + ".rawlog"),
+                        fs::copy_options::overwrite_existing);
+        break;
     }
     fs::remove(path);
   }
