@@ -87,6 +87,22 @@ log="$tmp/b/benchmark.log"
 grep -q "^2 planners" "$log" || fail "benchmark.log: planner count"
 grep -q "^2 runs per planner" "$log" || fail "benchmark.log: run count"
 grep -q "^geometric_rrtstar$" "$log" && grep -q "^geometric_bitstar$" "$log" || fail "benchmark.log: planner names"
+# BIT*'s progress properties race with its planning thread in OMPL 1.5 (a crash about once in 30
+# runs): ibis removes them, so its block of the log has none; RRT*'s are still sampled.
+python3 - "$log" <<'PY' || fail "benchmark.log: progress properties (none for BIT*, some for RRT*)"
+import sys
+blocks = {}
+name = None
+for line in open(sys.argv[1]):
+    line = line.rstrip("\n")
+    if line.startswith("geometric_"):
+        name = line
+        blocks[name] = []
+    elif name:
+        blocks[name].append(line)
+has = {n: any(l.endswith("progress properties for each run") for l in b) for n, b in blocks.items()}
+assert has == {"geometric_rrtstar": True, "geometric_bitstar": False}, has
+PY
 stats=${OMPL_BENCHMARK_STATISTICS:-$(command -v ompl_benchmark_statistics || true)}
 if [ -n "$stats" ]; then
   python3 "$stats" "$log" -d "$tmp/b/bench.db" > "$tmp/b/stats.txt" 2>&1 || { cat "$tmp/b/stats.txt"; fail "ompl_benchmark_statistics rejected the log"; }

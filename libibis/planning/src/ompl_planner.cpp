@@ -69,6 +69,18 @@ class ExactMotionValidator : public ob::MotionValidator {
   const InflatedObstacles& obs_;
 };
 
+/// BIT* without its planner-progress properties. OMPL's Benchmark samples progress properties from
+/// a second thread while the planner runs, and BIT*'s (its vertex and sample counts) walk the
+/// nearest-neighbour structures the planner is changing: a data race in OMPL 1.5 that crashed
+/// `ibis plan --benchmark` with a segmentation fault about once in 30 runs. Without them the
+/// benchmark log has no progress rows for BIT*; every per-run property is still recorded.
+class BitstarWithoutProgress final : public og::BITstar {
+ public:
+  explicit BitstarWithoutProgress(const ob::SpaceInformationPtr& si) : og::BITstar(si) {
+    plannerProgressProperties_.clear();
+  }
+};
+
 /// The OMPL planners ibis offers, by name: one row each (name, allocator), in the manner of OMPL's
 /// planner allocators. A planner is added here and nowhere else.
 struct PlannerRow {
@@ -89,7 +101,8 @@ const PlannerRow kPlanners[] = {
        return r;
      }},
     {"prmstar", [](const ob::SpaceInformationPtr& si, double) -> ob::PlannerPtr { return std::make_shared<og::PRMstar>(si); }},
-    {"bitstar", [](const ob::SpaceInformationPtr& si, double) -> ob::PlannerPtr { return std::make_shared<og::BITstar>(si); }},
+    {"bitstar",
+     [](const ob::SpaceInformationPtr& si, double) -> ob::PlannerPtr { return std::make_shared<BitstarWithoutProgress>(si); }},
 };
 
 ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si, double range_m) {
