@@ -45,12 +45,23 @@ double headingFactor(const StepContext& ctx, const SensorSuiteSpec& build) {
   return std::clamp((std::cos(ctx.target_rad) - c0) / (1.0 - c0), 0.0, 1.0);
 }
 
+/// Heading-aware speed: the study's V, its forward share scaled by the heading factor.
+/// goal_aware: the obstacle factor ignores an obstacle in the path corridor beyond the goal
+/// (farther than the goal distance + the half-length + kBeyondGoalMargin_m: the front stops short
+/// of it at the goal, where the goal factor has already slowed the robot to a crawl). The study's
+/// law slows for the end wall of a dead-end corridor behind the goal, and with the goal factor on
+/// top the robot crawls to a standstill short of the goal.
 class HeadingAwareSpeed final : public SubBehaviour {
  public:
-  explicit HeadingAwareSpeed(const SubBehaviourResources& r) : params_(r.params), build_(r.build) {}
+  HeadingAwareSpeed(const SubBehaviourResources& r, bool goal_aware)
+      : params_(r.params), build_(r.build), goal_aware_(goal_aware) {}
   void prepare(StepContext& ctx) override {
     // V itself as the study's law computes it (the WaterTank and the other slots read it).
-    ctx.speed_mps = studySpeed(ctx, params_.speed, build_);
+    const double c_near_m = speedPerception(ctx, params_.speed, build_);
+    const bool beyond_goal =
+        ctx.nearest_obstacle_m > ctx.goal_distance_m + build_.body.halfLength_m() + kBeyondGoalMargin_m;
+    const double d_m = goal_aware_ && beyond_goal ? std::numeric_limits<double>::infinity() : ctx.nearest_obstacle_m;
+    ctx.speed_mps = speedLaw(ctx.goal_distance_m, d_m, c_near_m, ctx.v_cap_mps, params_.speed);
   }
   WheelSpeeds wheels(const StepContext& ctx, ControllerOutput&) override {
     return speedWheels(ctx.speed_mps * headingFactor(ctx, build_), params_.speed);
@@ -59,38 +70,33 @@ class HeadingAwareSpeed final : public SubBehaviour {
  private:
   const ControllerParams& params_;
   const SensorSuiteSpec& build_;
+  bool goal_aware_;
 };
 
-/// HeadingAwareSpeed whose obstacle factor ignores an obstacle in the path corridor beyond the
-/// goal (farther than the goal distance + the half-length + kBeyondGoalMargin_m: the front stops
-/// short of it at the goal, where the goal factor has already slowed the robot to a crawl). The study's law slows for the end wall of a dead-end corridor behind the goal, and
-/// with the goal factor on top the robot crawls to a standstill short of the goal.
-class GoalAwareSpeed final : public SubBehaviour {
- public:
-  explicit GoalAwareSpeed(const SubBehaviourResources& r) : params_(r.params), build_(r.build) {}
-  void prepare(StepContext& ctx) override {
-    const SpeedParams& p = params_.speed;
-    const double c_near_m = speedPerception(ctx, p, build_);
-    const double d_m = ctx.nearest_obstacle_m > ctx.goal_distance_m + build_.body.halfLength_m() + kBeyondGoalMargin_m
-                           ? std::numeric_limits<double>::infinity()
-                           : ctx.nearest_obstacle_m;
-    ctx.speed_mps = speedLaw(ctx.goal_distance_m, d_m, c_near_m, ctx.v_cap_mps, p);
-  }
-  WheelSpeeds wheels(const StepContext& ctx, ControllerOutput&) override {
-    return speedWheels(ctx.speed_mps * headingFactor(ctx, build_), params_.speed);
-  }
-
- private:
-  const ControllerParams& params_;
-  const SensorSuiteSpec& build_;
-};
-
+/// Heading-aware VFH+: the study's histogram and choice, its forward share scaled by the heading
+/// factor. goal_aware: the histogram leaves out points farther from the robot than the goal
+/// distance plus the enlargement radius (they cannot be met on the way to the goal): the study's
+/// window (d_max, 6 m) puts the end wall of a dead-end corridor 1.2 m behind the goal into the goal
+/// direction, and the robot steers into the side walls instead of driving on.
 class HeadingAwareVfh final : public SubBehaviour {
  public:
-  explicit HeadingAwareVfh(const SubBehaviourResources& r) : params_(r.params), build_(r.build), vfh_(r.vfh) {}
+  HeadingAwareVfh(const SubBehaviourResources& r, bool goal_aware)
+      : params_(r.params), build_(r.build), vfh_(r.vfh), goal_aware_(goal_aware) {
+    if (goal_aware_) near_.reserve(static_cast<std::size_t>(build_.scanner.beams) + 1024);
+  }
   WheelSpeeds wheels(const StepContext& ctx, ControllerOutput& out) override {
     if (!ctx.scanner_ok) return {};
-    const VfhResult& r = vfh_.updatePoints(ctx.points.data(), ctx.n_vfh, ctx.target_rad, ctx.input.X_WB_estimate.yaw_rad);
+    const Vec2* points = ctx.points.data();
+    std::size_t n = ctx.n_vfh;
+    if (goal_aware_) {
+      const double window_m = ctx.goal_distance_m + params_.vfh.robot_radius_m + params_.vfh.safety_distance_m;
+      near_.clear();
+      for (std::size_t i = 0; i < ctx.n_vfh; ++i)
+        if (ctx.points[i].squaredNorm() <= window_m * window_m) near_.push_back(ctx.points[i]);
+      points = near_.data();
+      n = near_.size();
+    }
+    const VfhResult& r = vfh_.updatePoints(points, n, ctx.target_rad, ctx.input.X_WB_estimate.yaw_rad);
     out.vfh_direction_rad = r.direction_rad;
     out.vfh_blocked = r.blocked;
     return vfhWheels(r, ctx.avoidSpeed_mps(params_.speed) * headingFactor(ctx, build_), ctx.track_eff_m);
@@ -100,34 +106,8 @@ class HeadingAwareVfh final : public SubBehaviour {
   const ControllerParams& params_;
   const SensorSuiteSpec& build_;
   Vfh& vfh_;
-};
-
-/// HeadingAwareVfh whose histogram ignores what lies beyond the goal: a point farther from the
-/// robot than the goal distance plus the enlargement radius cannot be met on the way to the goal.
-/// The study's window (d_max, 6 m) puts the end wall of a dead-end corridor 1.2 m behind the goal
-/// into the goal direction, and the robot steers into the side walls instead of driving on.
-class GoalAwareVfh final : public SubBehaviour {
- public:
-  explicit GoalAwareVfh(const SubBehaviourResources& r) : params_(r.params), build_(r.build), vfh_(r.vfh) {
-    near_.reserve(static_cast<std::size_t>(build_.scanner.beams) + 1024);
-  }
-  WheelSpeeds wheels(const StepContext& ctx, ControllerOutput& out) override {
-    if (!ctx.scanner_ok) return {};
-    const double window_m = ctx.goal_distance_m + params_.vfh.robot_radius_m + params_.vfh.safety_distance_m;
-    near_.clear();
-    for (std::size_t i = 0; i < ctx.n_vfh; ++i)
-      if (ctx.points[i].squaredNorm() <= window_m * window_m) near_.push_back(ctx.points[i]);
-    const VfhResult& r = vfh_.updatePoints(near_.data(), near_.size(), ctx.target_rad, ctx.input.X_WB_estimate.yaw_rad);
-    out.vfh_direction_rad = r.direction_rad;
-    out.vfh_blocked = r.blocked;
-    return vfhWheels(r, ctx.avoidSpeed_mps(params_.speed) * headingFactor(ctx, build_), ctx.track_eff_m);
-  }
-
- private:
-  const ControllerParams& params_;
-  const SensorSuiteSpec& build_;
-  Vfh& vfh_;
-  std::vector<Vec2> near_;  ///< the points inside the goal window (reserved: no allocation per step)
+  bool goal_aware_;
+  std::vector<Vec2> near_;  ///< goal_aware: the points inside the goal window (reserved: no allocation per step)
 };
 
 /// goal_aware: convex hazards farther (horizontally, from their rangefinder) than the goal distance
@@ -162,13 +142,13 @@ class HeadingAwareBraitenberg final : public SubBehaviour {
 
 void registerRobustVariants(SubBehaviourRegistry& reg) {
   reg.add(Slot::Speed, "heading_aware", "study V; its forward share scaled to 0 as the target goes 60 deg off the heading",
-          factoryOf<HeadingAwareSpeed>());
+          factoryOf<HeadingAwareSpeed>(false));
   reg.add(Slot::Speed, "goal_aware", "heading_aware V whose obstacle factor ignores an obstacle beyond the goal",
-          factoryOf<GoalAwareSpeed>());
+          factoryOf<HeadingAwareSpeed>(true));
   reg.add(Slot::Vfh, "heading_aware", "study VFH+; forward share scaled to 0 as the target goes 60 deg off the heading",
-          factoryOf<HeadingAwareVfh>());
+          factoryOf<HeadingAwareVfh>(false));
   reg.add(Slot::Vfh, "goal_aware", "heading_aware VFH+ whose histogram ignores points beyond the goal distance + enlargement",
-          factoryOf<GoalAwareVfh>());
+          factoryOf<HeadingAwareVfh>(true));
   reg.add(Slot::Braitenberg, "heading_aware",
           "study map; forward share heading-aware, never both wheels backwards while the path corridor is clear",
           factoryOf<HeadingAwareBraitenberg>(false));

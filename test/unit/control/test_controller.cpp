@@ -10,6 +10,7 @@
 #include "ibis/control/ibis_controller.h"
 #include "ibis/core/error.h"
 #include "robot_build.h"
+#include "synthetic_world.h"
 
 // Counts heap allocations while g_count_allocs is set (step() must not allocate).
 namespace {
@@ -31,49 +32,10 @@ namespace {
 
 constexpr double kTrack = 0.70;
 
-/// Test world: flat ground and vertical cylinders; exact ray casting for the sensors.
-struct Cylinder {
-  Vec2 c;
-  double r_m, h_m;
-};
-
-double castRay(const Vec3& o, const Vec3& d, const std::vector<Cylinder>& cyl, double r_max) {
-  double best = std::numeric_limits<double>::infinity();
-  if (d.z() < -1e-12) best = -o.z() / d.z();
-  for (const Cylinder& c : cyl) {
-    const double ox = o.x() - c.c.x(), oy = o.y() - c.c.y();
-    const double a = d.x() * d.x() + d.y() * d.y(), b = 2 * (ox * d.x() + oy * d.y()),
-                 cc = ox * ox + oy * oy - c.r_m * c.r_m;
-    const double disc = b * b - 4 * a * cc;
-    if (a < 1e-12 || disc < 0) continue;
-    const double t = (-b - std::sqrt(disc)) / (2 * a);
-    if (t > 0 && t < best) {
-      const double z = o.z() + t * d.z();
-      if (z >= 0 && z <= c.h_m) best = t;
-    }
-  }
-  return best <= r_max ? best : std::numeric_limits<double>::infinity();
-}
-
+/// Test world: flat ground and vertical cylinders (synthetic_world.h); every rangefinder hit is an echo.
+using test::Cylinder;
 void sense(const SensorSuiteSpec& b, const Pose2& X_WB, const std::vector<Cylinder>& cyl, SensorFrame& f) {
-  const auto X_WS = sensorPoseInWorld(X_WB, b.scanner.mount);
-  f.scan.range_m.resize(101);
-  f.scan.valid.resize(101);
-  for (int i = 0; i < 101; ++i) {
-    const double phi = b.scanner.beamAngle(i);
-    const Vec3 d = X_WS.linear() * Vec3(std::cos(phi), std::sin(phi), 0.0);
-    const double r = castRay(X_WS.translation(), d, cyl, b.scanner.range_max_m);
-    f.scan.valid[static_cast<std::size_t>(i)] = std::isfinite(r) ? 1 : 0;
-    f.scan.range_m[static_cast<std::size_t>(i)] = std::isfinite(r) ? r : b.scanner.range_max_m;
-  }
-  f.ranges.resize(b.rangefinders.size());
-  for (std::size_t k = 0; k < b.rangefinders.size(); ++k) {
-    const auto X = sensorPoseInWorld(X_WB, b.rangefinders[k].mount);
-    const double r = castRay(X.translation(), X.linear() * Vec3::UnitX(), cyl, b.rangefinders[k].range_max_m);
-    f.ranges[k].echo = std::isfinite(r);
-    f.ranges[k].range_m = std::isfinite(r) ? r : 0.0;
-  }
-  f.bumpers.assign(2, BumperReading{});
+  test::sense(b, X_WB, cyl, {}, f, /*honour_min_range=*/false);
 }
 
 /// Footprint (1.3 x 0.85 m) to cylinder surface distance.
