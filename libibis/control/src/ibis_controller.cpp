@@ -103,13 +103,8 @@ bool IbisController::bearingClear(double bearing_rad, double e_m, bool scanner_o
   const WaterTankParams& wt = params_.water_tank;
   if (std::fabs(bearing_rad) > (scanner_ok ? wt.leave_max_bearing_rad : wt.leave_max_bearing_no_scanner_rad))
     return false;
-  const Vec2 u(std::cos(bearing_rad), std::sin(bearing_rad));
   const double reach = std::min(e_m, params_.water_tank.clear_check_distance_m);
-  for (const Vec2& p : points_) {
-    const double along = p.dot(u), lateral = std::fabs(u.x() * p.y() - u.y() * p.x());
-    if (along > 0.0 && along < reach && lateral <= params_.speed.corridor_half_width_m) return false;
-  }
-  return true;
+  return freeAlong(bearing_rad, reach) >= reach;
 }
 
 double IbisController::rangefinderTarget(double bearing_rad, double e_m) {
@@ -119,14 +114,7 @@ double IbisController::rangefinderTarget(double bearing_rad, double e_m) {
   // the goal bearing, judged on the rangefinder hazards seen and remembered; keep turning to the side
   // chosen before so that the robot does not swing between the two sides of one obstacle.
   const double reach = std::min(e_m, params_.water_tank.clear_check_distance_m);
-  auto clear = [&](double a) {
-    const Vec2 u(std::cos(a), std::sin(a));
-    for (const Vec2& p : points_) {
-      const double along = p.dot(u), lateral = std::fabs(u.x() * p.y() - u.y() * p.x());
-      if (along > 0.0 && along < reach && lateral <= params_.speed.corridor_half_width_m) return false;
-    }
-    return true;
-  };
+  auto clear = [&](double a) { return freeAlong(a, reach) >= reach; };
   if (clear(bearing_rad)) {
     deflect_side_ = 0;
     return bearing_rad;

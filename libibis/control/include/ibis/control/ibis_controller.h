@@ -109,7 +109,9 @@ class IbisController {
   [[nodiscard]] bool overhangInSweep(const Pose2& X_WB) const;
   /// Straight back at robust.overhang_backoff_mps (0 with an obstacle close behind).
   [[nodiscard]] WheelSpeeds backOff() const;
-  /// Free distance along bearing (path corridor), up to cap_m.
+  /// Free distance along bearing in the path corridor (nearest obstacle point ahead within
+  /// speed.corridor_half_width_m of the line), up to cap_m: the one corridor test of the
+  /// controller (bearingClear, rangefinderTarget, the DistBug leave rule).
   [[nodiscard]] double freeAlong(double bearing_rad, double cap_m) const;
   /// Goal-heading target for the scanner-failed robot: the free direction nearest the goal bearing.
   [[nodiscard]] double rangefinderTarget(double bearing_rad, double goal_distance_m);
