@@ -38,6 +38,9 @@ ClosedLoop::ClosedLoop(const ExperimentSpec& spec, const RunSpec& run, RunResult
   sim_ = std::make_unique<sim::Simulation>(spec.world, spec.robot, spec.start, run_rng);
   // Faults sit between the ideal sensors and the controller: the navigator only sees delivered_.
   injector_ = std::make_unique<faults::FaultInjector>(run.faults, spec.robot.sensors, spec.world.origin, run_rng);
+  // A sensor that a fault silences for good is not simulated from then on: same frames, less work.
+  for (const faults::FaultInjector::Replaced& r : injector_->valuesReplacedForGood())
+    sim_->skipSensorValuesFrom(r.sensor, r.from_s);
   delivered_ = sim_->sensors();
   injector_->apply(sim_->sensors(), 0.0, delivered_);
   // The position controller: GPS/INS EKF on the delivered (possibly faulted) readings.

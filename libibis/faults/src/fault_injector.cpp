@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "ibis/sensors/sensor_suite.h"
@@ -447,6 +448,28 @@ void FaultInjector::apply(const SensorFrame& ideal, double t_s, SensorFrame& out
     process(m.imu, ideal.imu, t_s);
     out.imu = m.imu.last;
   }
+}
+
+std::vector<FaultInjector::Replaced> FaultInjector::valuesReplacedForGood() const {
+  const Impl& m = *impl_;
+  std::vector<Replaced> out;
+  // The earliest onset among the channel's faults that replace every value for good.
+  auto add = [&out](SensorKind kind, std::size_t index, const auto& channel, auto replaces) {
+    std::optional<double> from;
+    for (const auto& f : channel.faults)
+      if (!f.spec->end_s && replaces(f)) from = std::min(from.value_or(f.spec->onset_s), f.spec->onset_s);
+    if (from) out.push_back({SensorId{kind, static_cast<int>(index)}, *from});
+  };
+  const auto off = [](const auto& f) { return f.spec->type == T::Off; };
+  const auto off_or_comm = [](const auto& f) { return f.spec->type == T::Off || f.spec->type == T::CommError; };
+  add(SensorKind::Scanner, 0, m.scan, [](const FaultRt<ScanReading>& f) {
+    const bool every_beam = std::all_of(f.beams.begin(), f.beams.end(), [](std::uint8_t b) { return b != 0; });
+    return f.spec->type == T::Off || (f.spec->type == T::CommError && every_beam);
+  });
+  for (std::size_t k = 0; k < m.n_ranges; ++k) add(SensorKind::Rangefinder, k, m.ranges[k], off_or_comm);
+  for (std::size_t k = 0; k < m.n_radars; ++k) add(SensorKind::Radar, k, m.radars[k], off);
+  for (std::size_t k = 0; k < m.n_bumpers; ++k) add(SensorKind::Bumper, k, m.bumpers[k], off);
+  return out;
 }
 
 std::vector<ActiveFault> FaultInjector::active(double t_s) const {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,6 +59,15 @@ class Schedule {
   long long k_{0};
 };
 
+constexpr double kNever = std::numeric_limits<double>::infinity();
+
+/// A due sample of a sensor whose values nobody reads any more (skipValuesFrom).
+template <class R>
+void stampOnly(R& r, double t_s) {
+  r.t_s = t_s;
+  r.fresh = true;
+}
+
 // A body-fixed ray: origin and unit direction in B.
 struct BodyRay {
   Vec3 origin_B;
@@ -91,6 +101,9 @@ struct SensorSuite::Impl {
         incl_rng(run_rng.child("sensor/" + spec.inclinometer.name)),
         imu_rng(run_rng.child("sensor/" + spec.imu.name)) {
     IBIS_CHECK(spec.scanner.beams >= 2, "scanner needs >= 2 beams");
+    range_skip_from_s.assign(spec.rangefinders.size(), kNever);
+    radar_skip_from_s.assign(spec.radars.size(), kNever);
+    bumper_skip_from_s.assign(spec.bumpers.size(), kNever);
     const Eigen::Matrix3d R_scan = spec.scanner.mount.rotation();
     scan_origin_B = spec.scanner.mount.position();
     scan_dir_B.reserve(spec.scanner.beams);
@@ -137,7 +150,7 @@ struct SensorSuite::Impl {
                    RadarReading& r);
   void sampleRangefinder(std::size_t k, const RangefinderSpec& rf, const Pose2& X, double c, double s, double t_s,
                          RangeReading& r);
-  void sampleBumpers(const Pose2& X, double t_s, SensorFrame& f);
+  void sampleBumpers(const Pose2& X, double t_s, SensorFrame& f, bool force);
   void sampleLocalisation(const SensorSuiteSpec& spec, const robot::PlatformState& truth, double t_s,
                           SensorFrame& f, bool force);
 
@@ -166,6 +179,10 @@ struct SensorSuite::Impl {
   std::vector<Ray3> rays;           // castRays' buffers
   std::vector<world::RayHit> hits;
   std::vector<Footprint> bumper_fp;
+
+  // skipValuesFrom: from these times on a due sample is only stamped (+inf: never).
+  double scan_skip_from_s{kNever};
+  std::vector<double> range_skip_from_s, radar_skip_from_s, bumper_skip_from_s;
 
   Schedule scan_clock, gps_clock, compass_clock, incl_clock, imu_clock, odo_clock;
   std::vector<Schedule> range_clocks, radar_clocks;
@@ -269,8 +286,12 @@ void SensorSuite::Impl::sampleRadar(std::size_t k, const RadarSpec& rd, const Po
   r.fresh = true;
 }
 
-void SensorSuite::Impl::sampleBumpers(const Pose2& X, double t_s, SensorFrame& f) {
+void SensorSuite::Impl::sampleBumpers(const Pose2& X, double t_s, SensorFrame& f, bool force) {
   for (std::size_t k = 0; k < bumper_fp.size(); ++k) {  // bumpers are switches: read on every call
+    if (!force && t_s >= bumper_skip_from_s[k]) {
+      stampOnly(f.bumpers[k], t_s);
+      continue;
+    }
     bool contact = false;
     if (contacts.inContact(X, bumper_fp[k])) {
       // A pit under the strip is not something a bumper can feel.
@@ -290,12 +311,23 @@ void SensorSuite::Impl::run(const SensorSuiteSpec& spec, const robot::PlatformSt
   f.t_s = t_s;
   const Pose2& X = truth.X_WB;
   const double c = std::cos(X.yaw_rad), s = std::sin(X.yaw_rad);
-  if (force || scan_clock.due(t_s)) sampleScanner(spec.scanner, X, c, s, t_s, f.scan);
+  // The clocks tick whether or not the values are computed, so the schedules stay the same.
+  auto skip = [&](double from_s) { return !force && t_s >= from_s; };
+  if (force || scan_clock.due(t_s)) {
+    if (skip(scan_skip_from_s)) stampOnly(f.scan, t_s);
+    else sampleScanner(spec.scanner, X, c, s, t_s, f.scan);
+  }
   for (std::size_t k = 0; k < spec.rangefinders.size(); ++k)
-    if (force || range_clocks[k].due(t_s)) sampleRangefinder(k, spec.rangefinders[k], X, c, s, t_s, f.ranges[k]);
+    if (force || range_clocks[k].due(t_s)) {
+      if (skip(range_skip_from_s[k])) stampOnly(f.ranges[k], t_s);
+      else sampleRangefinder(k, spec.rangefinders[k], X, c, s, t_s, f.ranges[k]);
+    }
   for (std::size_t k = 0; k < spec.radars.size(); ++k)
-    if (force || radar_clocks[k].due(t_s)) sampleRadar(k, spec.radars[k], X, c, s, t_s, f.radars[k]);
-  sampleBumpers(X, t_s, f);
+    if (force || radar_clocks[k].due(t_s)) {
+      if (skip(radar_skip_from_s[k])) stampOnly(f.radars[k], t_s);
+      else sampleRadar(k, spec.radars[k], X, c, s, t_s, f.radars[k]);
+    }
+  sampleBumpers(X, t_s, f, force);
   sampleLocalisation(spec, truth, t_s, f, force);
 }
 
@@ -360,6 +392,25 @@ void SensorSuite::sample(const robot::PlatformState& truth, double t_s, SensorFr
 
 void SensorSuite::sampleAll(const robot::PlatformState& truth, double t_s, SensorFrame& frame) {
   impl_->run(spec_, truth, t_s, frame, true);
+}
+
+void SensorSuite::skipValuesFrom(SensorId sensor, double t_s) {
+  Impl& im = *impl_;
+  const auto k = static_cast<std::size_t>(sensor.index);
+  auto set = [&](std::vector<double>& from, const char* kind) {
+    IBIS_CHECK(sensor.index >= 0 && k < from.size(), std::string("skipValuesFrom: no ") + kind + " " +
+                                                         std::to_string(sensor.index) + " in the suite");
+    from[k] = t_s;
+  };
+  switch (sensor.kind) {
+    case SensorKind::Scanner: im.scan_skip_from_s = t_s; break;
+    case SensorKind::Rangefinder: set(im.range_skip_from_s, "rangefinder"); break;
+    case SensorKind::Radar: set(im.radar_skip_from_s, "radar"); break;
+    case SensorKind::Bumper: set(im.bumper_skip_from_s, "bumper"); break;
+    default:
+      IBIS_CHECK(false, std::string("skipValuesFrom: not for the ") + toString(sensor.kind) +
+                            " (only scanner, rangefinders, radars and bumpers)");
+  }
 }
 
 void enuToGeodetic(const GeodeticOrigin& origin, const Vec3& p_enu_m, double& latitude_deg,

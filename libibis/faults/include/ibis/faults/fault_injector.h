@@ -86,6 +86,18 @@ class FaultInjector {
   [[nodiscard]] std::uint64_t activeMask(double t_s) const;
   [[nodiscard]] const FaultLedger& ledger() const { return ledger_; }
 
+  /// A sensor whose delivered values stop depending on its ideal values for good at `from_s`:
+  /// the onset of a permanent `off`, or of a permanent `comm_error` on every beam of the scanner
+  /// or on a rangefinder (whatever else acts on the channel: later faults see only the sentinel,
+  /// earlier ones are overwritten). From then on apply() reads only the ideal sample's time stamp
+  /// and freshness, so the simulation need not compute its values
+  /// (sensors::SensorSuite::skipValuesFrom). Scanner, rangefinders, radars and bumpers.
+  struct Replaced {
+    SensorId sensor;
+    double from_s{0.0};
+  };
+  [[nodiscard]] std::vector<Replaced> valuesReplacedForGood() const;
+
  private:
   struct Impl;
   std::vector<FaultSpec> faults_;

@@ -9,6 +9,7 @@
 
 #include "ibis/core/readings.h"
 #include "ibis/core/rng.h"
+#include "ibis/core/sensor_registry.h"
 #include "ibis/core/sensor_specs.h"
 #include "ibis/robot/platform.h"
 #include "ibis/world/contact.h"
@@ -24,8 +25,14 @@ class SensorSuite {
   /// Samples every sensor whose period has elapsed at t_s (the first sample is at t = 0);
   /// sensors not due keep their previous reading with fresh = false.
   void sample(const robot::PlatformState& truth, double t_s, SensorFrame& frame);
-  /// Samples every sensor now, regardless of rates (benchmarks, tests).
+  /// Samples every sensor now, regardless of rates (benchmarks, tests). Ignores skipValuesFrom.
   void sampleAll(const robot::PlatformState& truth, double t_s, SensorFrame& frame);
+  /// From t_s on, a due sample of `sensor` only advances its time stamp and freshness: no rays,
+  /// no noise drawn, the values stay those of the last full sample. For a sensor whose delivered
+  /// values a fault replaces for good (faults::FaultInjector::valuesReplacedForGood): the
+  /// delivered frames stay the same bit for bit (each sensor draws from its own stream) and the
+  /// sample costs next to nothing. Scanner, rangefinders, radars and bumpers; others are refused.
+  void skipValuesFrom(SensorId sensor, double t_s);
   [[nodiscard]] const SensorSuiteSpec& spec() const { return spec_; }
   /// The world's obstacle grid that the suite's rays and bumpers use: a body-contact checker of
   /// the same world can share it (world::ContactChecker(grid)).

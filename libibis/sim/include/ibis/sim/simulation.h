@@ -24,6 +24,8 @@ class Simulation {
   /// that would end in contact is undone and the wheels stop (a collision is counted when a
   /// contact begins). Then samples the sensors that are due at the new time.
   void step(const WheelSpeeds& cmd, double dt_s);
+  /// From t_s on, samples of `sensor` carry no values (sensors::SensorSuite::skipValuesFrom).
+  void skipSensorValuesFrom(SensorId sensor, double t_s) { suite_.skipValuesFrom(sensor, t_s); }
   /// Brakes the platform (emergency stop).
   void brake() { platform_.brake(); }
 
