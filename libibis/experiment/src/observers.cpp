@@ -20,13 +20,22 @@ constexpr double kClearanceSearch_m = 5.0;
 
 // ------------------------------------------------------------------------------ indices
 
-IndexObserver::IndexObserver(double dt_s, double failure_t_s, double goal_tolerance_m, double t_max_s, bool truth)
+IndexObserver::IndexObserver(double dt_s, double failure_t_s, double goal_tolerance_m, double t_max_s,
+                             const Footprint& body, bool truth)
     : acc_(dt_s, failure_t_s, goal_tolerance_m, t_max_s),
       truth_(truth),
-      min_clearance_m_(std::numeric_limits<double>::infinity()) {}
+      min_clearance_m_(std::numeric_limits<double>::infinity()),
+      clearance_bound_(body) {}
 
 void IndexObserver::onAdvance(const LoopView& view) {
-  min_clearance_m_ = std::min(min_clearance_m_, view.bodyClearance_m(kClearanceSearch_m));
+  // The exact clearance only where it could be a new minimum (the same minimum, a fraction of
+  // the cost: most steps are far from the closest approach).
+  const robot::PlatformState* body = view.truth();
+  if (body == nullptr || !clearance_bound_.above(body->X_WB, min_clearance_m_)) {
+    const double clearance_m = view.bodyClearance_m(kClearanceSearch_m);
+    min_clearance_m_ = std::min(min_clearance_m_, clearance_m);
+    if (body != nullptr) clearance_bound_.set(body->X_WB, clearance_m);
+  }
   const bool truth = truth_ && view.truth() != nullptr;
   const Vec2 position = truth ? view.truth()->X_WB.position() : view.estimate().position();
   const double speed_mps = truth ? view.truth()->v_mps : view.estimatedSpeed_mps();

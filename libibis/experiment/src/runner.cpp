@@ -55,7 +55,7 @@ RunResult runOne(const ExperimentSpec& spec, const RunSpec& run, const RunOutput
 
   const auto& det = spec.controller.detection;
   IndexObserver indices(spec.dt_s, failureTime(spec, run), spec.controller.goal_reach_tolerance_m, spec.t_max_s,
-                        spec.index_source == IndexSource::Truth);
+                        spec.robot.platform.footprint(), spec.index_source == IndexSource::Truth);
   ModeObserver modes;
   DetectionObserver detection(run.faults, spec.robot.sensors,
                               faults::DetectorThresholds{det.silence_timeout_periods, det.silence_margin_s,

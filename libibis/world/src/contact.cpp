@@ -227,4 +227,21 @@ double ContactChecker::clearance(const Pose2& X_WB, const Footprint& fp, double 
   return std::min(best, search_radius_m);
 }
 
+ClearanceBound::ClearanceBound(const Footprint& fp)
+    : corner_radius_m_(std::hypot(std::abs(fp.x_offset_m) + 0.5 * fp.length_m, 0.5 * fp.width_m)),
+      clearance_last_m_(-std::numeric_limits<double>::infinity()) {}
+
+void ClearanceBound::set(const Pose2& X_WB, double clearance_m) {
+  X_last_ = X_WB;
+  clearance_last_m_ = clearance_m;
+}
+
+bool ClearanceBound::above(const Pose2& X_WB, double level_m) const {
+  const double moved_m = (X_WB.position() - X_last_.position()).norm() +
+                         corner_radius_m_ * std::abs(wrapAngle(X_WB.yaw_rad - X_last_.yaw_rad));
+  // The margin covers the rounding of the exact clearances (far below a micrometre).
+  constexpr double kMargin_m = 1e-9;
+  return clearance_last_m_ - moved_m - kMargin_m > level_m;
+}
+
 }  // namespace ibis::world

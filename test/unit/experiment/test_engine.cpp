@@ -116,7 +116,8 @@ TEST(ClosedLoop, RunOneIsTheLoopWithTheStandardObservers) {
   RunResult b;
   {
     ClosedLoop loop(spec, spec.runs.at(0), b);
-    IndexObserver idx(spec.dt_s, 0.0, spec.controller.goal_reach_tolerance_m, spec.t_max_s);
+    IndexObserver idx(spec.dt_s, 0.0, spec.controller.goal_reach_tolerance_m, spec.t_max_s,
+                      spec.robot.platform.footprint());
     ModeObserver modes;
     loop.addObserver(idx);
     loop.addObserver(modes);

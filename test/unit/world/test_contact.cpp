@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "ibis/core/rng.h"
 #include "ibis/world/contact.h"
@@ -284,6 +285,76 @@ TEST(PointInsideObstacle, GroundObstaclesAndHolesButNotOverhangs) {
   EXPECT_TRUE(pointInsideObstacle(w, {0, 6.1}, 0.2));
   EXPECT_TRUE(pointInsideObstacle(w, {-5.4, 0.9}));
   EXPECT_FALSE(pointInsideObstacle(w, {-5.6, 0.9}));
+}
+
+}  // namespace
+}  // namespace ibis::world
+
+namespace ibis::world {
+namespace {
+
+// ClearanceBound: "above" is never claimed for a pose whose exact clearance is not above the
+// level (pose pairs from small to large motions, turns included, an offset body), and the
+// minimum tracked with it along a wandering path equals the minimum of the exact clearance at
+// every pose, while most poses are skipped.
+TEST(ClearanceBound, NeverClaimsAboveWrongly) {
+  Rng rng = Rng(9).child("test/clearance_bound");
+  World w = emptyWorld();
+  for (int i = 0; i < 40; ++i) {
+    const double x = rng.uniform(-18, 18), y = rng.uniform(-18, 18);
+    if (i % 2 == 0) w.boxes.push_back(box(x, y, rng.uniform(0.2, 2), rng.uniform(0.2, 2), rng.uniform(-kPi, kPi)));
+    else w.cylinders.push_back(cyl(x, y, rng.uniform(0.1, 1.0)));
+  }
+  const ContactChecker checker(w);
+  Footprint offset = kBody;
+  offset.x_offset_m = -0.3;
+  for (const Footprint& fp : {kBody, offset}) {
+    ClearanceBound bound(fp);
+    EXPECT_FALSE(bound.above(Pose2{0, 0, 0}, -1.0));  // nothing known yet
+    int claims = 0;
+    for (int i = 0; i < 4000; ++i) {
+      const Pose2 A{rng.uniform(-18, 18), rng.uniform(-18, 18), rng.uniform(-kPi, kPi)};
+      const double step = std::pow(10.0, rng.uniform(-3, 0.5));
+      const Pose2 B{A.x_m + rng.uniform(-step, step), A.y_m + rng.uniform(-step, step),
+                    wrapAngle(A.yaw_rad + rng.uniform(-step, step))};
+      bound.set(A, checker.clearance(A, fp, 5.0));
+      const double exact = checker.clearance(B, fp, 5.0);
+      // Levels at or above the exact clearance must never be claimed; the ones below show that
+      // the bound claims something at all.
+      for (const double level : {exact - 0.5, exact - 0.05, exact - 1e-6, exact, exact + 1e-12, exact + 0.05}) {
+        if (!bound.above(B, level)) continue;
+        ++claims;
+        ASSERT_GT(exact, level) << i;
+      }
+    }
+    EXPECT_GT(claims, 1000);  // the bound is not trivially "never"
+  }
+}
+
+TEST(ClearanceBound, TrackedMinimumEqualsTheExactMinimum) {
+  World w = emptyWorld();
+  w.boxes.push_back(box(6.0, 1.8, 2.0, 0.5));
+  w.cylinders.push_back(cyl(11.0, -1.2, 0.4));
+  const ContactChecker checker(w);
+  ClearanceBound bound(kBody);
+  double exact_min = 1e9, tracked_min = std::numeric_limits<double>::infinity();
+  int computed = 0;
+  constexpr int kSteps = 2000;
+  for (int k = 0; k < kSteps; ++k) {  // 20 s along a weaving line at 0.8 m/s
+    const double t = 0.01 * k;
+    const Pose2 X{0.8 * t, 0.6 * std::sin(0.4 * t), 0.24 * std::cos(0.4 * t)};
+    const double c = checker.clearance(X, kBody, 5.0);
+    exact_min = std::min(exact_min, c);
+    if (!bound.above(X, tracked_min)) {
+      const double tracked = checker.clearance(X, kBody, 5.0);
+      tracked_min = std::min(tracked_min, tracked);
+      bound.set(X, tracked);
+      ++computed;
+    }
+  }
+  EXPECT_EQ(tracked_min, exact_min);
+  EXPECT_LT(exact_min, 1.0);      // the path does pass close by
+  EXPECT_LT(computed, kSteps * 6 / 10);  // and many poses needed no exact clearance (not while it shrinks)
 }
 
 }  // namespace

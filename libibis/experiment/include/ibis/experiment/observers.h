@@ -19,6 +19,7 @@
 #include "ibis/io/files.h"
 #include "ibis/localisation/localisation_metrics.h"
 #include "ibis/metrics/indices.h"
+#include "ibis/world/contact.h"
 
 namespace ibis::interop {
 class RawlogWriter;
@@ -30,7 +31,9 @@ class IndexObserver final : public LoopObserver {
  public:
   /// failure_t_s: start of the vmax window; t_max_s: the study's Tmax; truth: the indices from
   /// ground truth (distance, speed) instead of the localiser's estimate (IndexSource).
-  IndexObserver(double dt_s, double failure_t_s, double goal_tolerance_m, double t_max_s, bool truth = false);
+  /// body: the footprint whose clearance is tracked (min_clearance_m).
+  IndexObserver(double dt_s, double failure_t_s, double goal_tolerance_m, double t_max_s, const Footprint& body,
+                bool truth = false);
   void onAdvance(const LoopView& view) override;
   void onEnd(const LoopView& view, const LoopEndInfo& end, RunResult& result) override;
 
@@ -39,6 +42,7 @@ class IndexObserver final : public LoopObserver {
   bool truth_;
   double last_goal_distance_m_{0.0};
   double min_clearance_m_;
+  world::ClearanceBound clearance_bound_;  ///< skips the poses that cannot lower min_clearance_m_
 };
 
 class ModeObserver final : public LoopObserver {

@@ -53,4 +53,24 @@ class ContactChecker {
   mutable std::uint32_t stamp_counter_{0};
 };
 
+/// A lower bound on ContactChecker::clearance at a pose, from its exact value at another pose:
+/// between the two no point of the footprint moves farther than |dp| + r |dyaw| (r: the
+/// footprint's farthest corner from the body origin), and the distance to a fixed obstacle
+/// changes by at most that (the clipping at the search radius keeps the bound). A caller that
+/// wants only the minimum clearance along a path computes it exactly where the bound falls
+/// below the minimum so far, and gets the same minimum bit for bit.
+class ClearanceBound {
+ public:
+  explicit ClearanceBound(const Footprint& fp);
+  /// The exact clearance at X_WB (a NaN keeps the bound at NaN: nothing is ever skipped).
+  void set(const Pose2& X_WB, double clearance_m);
+  /// True when the clearance at X_WB is certainly above `level_m` (false before the first set).
+  [[nodiscard]] bool above(const Pose2& X_WB, double level_m) const;
+
+ private:
+  double corner_radius_m_;
+  Pose2 X_last_;
+  double clearance_last_m_;
+};
+
 }  // namespace ibis::world
