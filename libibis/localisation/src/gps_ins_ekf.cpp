@@ -107,7 +107,8 @@ class Ekf final : public mrpt::bayes::CKalmanFilterCapable<6, 2, 0, 3, double> {
     u_[2] = tau_s;
     do_predict_ = true;
     obs_ = Obs::None;
-    predictOnly();
+    if (whole_iterations_) runOneKalmanIteration();
+    else predictOnly();
   }
   /// Returns false when the gate rejected the fix.
   bool updateGps(double e_m, double n_m, double sigma_m, double gate_chi2) {
@@ -118,7 +119,8 @@ class Ekf final : public mrpt::bayes::CKalmanFilterCapable<6, 2, 0, 3, double> {
     r_ = sigma_m * sigma_m;
     gate_chi2_ = gate_chi2;
     gated_out_ = false;
-    runOneKalmanIteration();
+    if (whole_iterations_) runOneKalmanIteration();
+    else updateOnly();
     return !gated_out_;
   }
   void updateCompass(double yaw_rad, double sigma_rad) {
@@ -128,7 +130,8 @@ class Ekf final : public mrpt::bayes::CKalmanFilterCapable<6, 2, 0, 3, double> {
     z_[1] = std::sin(yaw_rad);
     r_ = sigma_rad * sigma_rad;  // small angles: chord ~= arc
     gate_chi2_ = 0.0;
-    runOneKalmanIteration();
+    if (whole_iterations_) runOneKalmanIteration();
+    else updateOnly();
   }
 
   /// A prediction-only iteration: the prediction stage of runOneKalmanIteration() (kfEKFNaive,
@@ -153,6 +156,49 @@ class Ekf final : public mrpt::bayes::CKalmanFilterCapable<6, 2, 0, 3, double> {
     OnNormalizeStateVector();  // and again at the end of the iteration (wrapAngle is not idempotent in bits)
   }
 
+  /// An observation-only iteration: what runOneKalmanIteration() does for this filter when the
+  /// transition model skips the prediction (kfEKFNaive, analytic Jacobian, one observation, no
+  /// landmarks): the same MRPT matrix operations in the same order, so the same bits, without the
+  /// debug line that iteration formats every time (MRPT_LOG_DEBUG(mrpt::format(...)) is
+  /// evaluated at any log level: 40 % of an update's cost).
+  void updateOnly() {
+    constexpr size_t OBS_SIZE = 2, VEH_SIZE = 6;
+    static const std::vector<size_t> kNoLandmarks, kWholeState{0};
+    KFMatrix_OxO R;
+    OnGetObservationNoise(R);
+    OnObservationModel(kNoLandmarks, predictions_);
+    KFMatrix_OxF Hy;
+    OnObservationJacobians(0, Hx_, Hy);
+    S_.setSize(OBS_SIZE, OBS_SIZE);
+    S_ = Hx_.asEigen() * m_pkk.asEigen() * Hx_.asEigen().transpose() + R.asEigen();
+    std::vector<int> data_association;
+    OnGetObservationsAndDataAssociation(Z_, data_association, predictions_, S_, kWholeState, R);
+    if (!Z_.empty()) {
+      KFVector ytilde(OBS_SIZE);
+      dh_dx_.setZero(OBS_SIZE, VEH_SIZE);
+      dh_dx_ = Hx_;
+      KFArray_OBS ytilde_i = Z_[0];
+      OnSubstractObservationVectors(ytilde_i, predictions_[0]);
+      for (size_t k = 0; k < OBS_SIZE; k++) ytilde[k] = ytilde_i[k];
+      const KFMatrix S_observed = S_;
+      K_.setSize(m_pkk.rows(), S_observed.cols());
+      K_.asEigen() = m_pkk.asEigen() * dh_dx_.asEigen().transpose();
+      S_inv_ = S_observed.inverse_LLt();
+      K_.asEigen() *= S_inv_.asEigen();
+      m_xkk.asEigen() += (K_ * ytilde).eval();
+      // P = (I - K H) P
+      I_minus_KH_.matProductOf_AB(K_, dh_dx_);
+      const size_t n = I_minus_KH_.cols();
+      for (size_t r = 0; r < n; r++)
+        for (size_t c = 0; c < n; c++)
+          I_minus_KH_(r, c) = r == c ? -I_minus_KH_(r, c) + 1.0 : -I_minus_KH_(r, c);
+      m_pkk = I_minus_KH_ * m_pkk;
+    }
+    OnNormalizeStateVector();
+    OnPostIteration();
+  }
+
+  void useWholeIterations(bool on) { whole_iterations_ = on; }
   [[nodiscard]] double x(int i) const { return m_xkk[i]; }
   [[nodiscard]] double P(int i, int j) const { return m_pkk(i, j); }
 
@@ -269,6 +315,11 @@ class Ekf final : public mrpt::bayes::CKalmanFilterCapable<6, 2, 0, 3, double> {
   double r_{1.0};
   double gate_chi2_{0.0};
   mutable bool gated_out_{false};
+  bool whole_iterations_{false};  ///< GpsInsLocaliser::useWholeMrptIterations
+  // updateOnly()'s work matrices (kept, as the base class keeps its own, to reuse their storage).
+  vector_KFArray_OBS predictions_, Z_;
+  KFMatrix_OxV Hx_;
+  KFMatrix S_, K_, S_inv_, dh_dx_, I_minus_KH_;
 };
 
 }  // namespace
@@ -438,5 +489,8 @@ double GpsInsLocaliser::gyroScale() const {
 LocalisationMode GpsInsLocaliser::mode() const { return impl_->params.mode; }
 const LocalisationParams& GpsInsLocaliser::params() const { return impl_->params; }
 const GpsInsLocaliser::Counters& GpsInsLocaliser::counters() const { return impl_->counters; }
+void GpsInsLocaliser::useWholeMrptIterations(bool on) {
+  if (impl_->ekf) impl_->ekf->useWholeIterations(on);
+}
 
 }  // namespace ibis::localisation

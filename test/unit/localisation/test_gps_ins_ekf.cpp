@@ -130,6 +130,48 @@ RunResult figureEight(double duration_s, std::uint64_t seed, int update_every = 
   return r;
 }
 
+// The filter's own prediction-only and observation-only stages against MRPT's whole
+// runOneKalmanIteration(): the same estimate and covariance bit for bit at every step, over a
+// drive with turns, gated GPS outliers and compass updates.
+TEST(GpsInsEkf, OwnStagesMatchMrptsWholeIterationBitForBit) {
+  const sensors::RobotDescription robot = sensors::loadRobot(kSrc + "/experiments/robots/ibis.yaml");
+  const world::World w = emptyWorld();
+  const Pose2 X0{2.0, -1.0, deg2rad(30.0)};
+  robot::SkidSteerPlatform platform(robot.platform, X0);
+  sensors::SensorSuite suite(robot.sensors, w, Rng(4));
+  SensorFrame frame = suite.makeFrame();
+  LocalisationParams p;
+  p.gps_gate_chi2 = 13.8;
+  p.use_lever_arm = true;
+  GpsInsLocaliser own(p, robot.sensors, w.origin, X0), whole(p, robot.sensors, w.origin, X0);
+  whole.useWholeMrptIterations(true);
+  suite.sample(platform.state(), 0.0, frame);
+  own.update(frame, 0.0);
+  whole.update(frame, 0.0);
+  for (long k = 1; k <= 6000; ++k) {  // 60 s
+    const double t = 0.01 * static_cast<double>(k);
+    const double turn = 0.3 * std::sin(0.2 * t);
+    platform.step({1.0 - turn, 1.0 + turn}, 0.01);
+    suite.sample(platform.state(), t, frame);
+    if (frame.gps.fresh && k % 700 < 50) frame.gps.latitude_deg += 2e-4;  // ~22 m north: gated out
+    own.update(frame, t);
+    whole.update(frame, t);
+    const Pose2 a = own.estimate(), b = whole.estimate();
+    ASSERT_EQ(a.x_m, b.x_m) << "t = " << t;
+    ASSERT_EQ(a.y_m, b.y_m) << "t = " << t;
+    ASSERT_EQ(a.yaw_rad, b.yaw_rad) << "t = " << t;
+    ASSERT_EQ(own.covariance(), whole.covariance()) << "t = " << t;
+    ASSERT_EQ(own.gyroBias_radps(), whole.gyroBias_radps());
+    ASSERT_EQ(own.odometryScale(), whole.odometryScale());
+    ASSERT_EQ(own.gyroScale(), whole.gyroScale());
+  }
+  EXPECT_GT(own.counters().gps_updates, 250);
+  EXPECT_GT(own.counters().gps_rejected, 10);
+  EXPECT_GT(own.counters().compass_updates, 550);
+  EXPECT_EQ(own.counters().gps_rejected, whole.counters().gps_rejected);
+  EXPECT_LT((own.estimate().position() - platform.state().X_WB.position()).norm(), 1.0);  // and it tracks
+}
+
 TEST(GpsInsEkf, ConsistentAndFarBetterThanDeadReckoningOnA300sFigureEight) {
   const sensors::RobotDescription robot = sensors::loadRobot(kSrc + "/experiments/robots/ibis.yaml");
   constexpr int kRuns = 8;  // Monte Carlo: independent sensor noise per seed

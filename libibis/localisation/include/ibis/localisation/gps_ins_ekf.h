@@ -107,6 +107,12 @@ class GpsInsLocaliser {
   };
   [[nodiscard]] const Counters& counters() const;
 
+  /// Verification: every prediction and update through MRPT's whole
+  /// CKalmanFilterCapable::runOneKalmanIteration() instead of the filter's own prediction-only
+  /// and observation-only stages (which skip the per-iteration debug formatting MRPT does at any
+  /// log level). Both give the same estimates bit for bit; tests compare them.
+  void useWholeMrptIterations(bool on);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
