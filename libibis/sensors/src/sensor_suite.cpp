@@ -137,7 +137,7 @@ struct SensorSuite::Impl {
     for (const auto& b : spec.bumpers) {
       // The strip: depth_m inside the face plus depth_m beyond it, across the full width and height.
       const double face_x = (b.front ? 0.5 : -0.5) * spec.body.length_m;
-      bumper_fp.push_back({2.0 * b.depth_m, spec.body.width_m, spec.body.height_m, face_x});
+      bumper_guards.emplace_back(Footprint{2.0 * b.depth_m, spec.body.width_m, spec.body.height_m, face_x});
     }
   }
 
@@ -178,7 +178,7 @@ struct SensorSuite::Impl {
   std::vector<std::optional<world::RayFan>> radar_fans;
   std::vector<Ray3> rays;           // castRays' buffers
   std::vector<world::RayHit> hits;
-  std::vector<Footprint> bumper_fp;
+  std::vector<world::ContactGuard> bumper_guards;  // the strips, each with its cheap no-contact proof
 
   // skipValuesFrom: from these times on a due sample is only stamped (+inf: never).
   double scan_skip_from_s{kNever};
@@ -287,15 +287,16 @@ void SensorSuite::Impl::sampleRadar(std::size_t k, const RadarSpec& rd, const Po
 }
 
 void SensorSuite::Impl::sampleBumpers(const Pose2& X, double t_s, SensorFrame& f, bool force) {
-  for (std::size_t k = 0; k < bumper_fp.size(); ++k) {  // bumpers are switches: read on every call
+  for (std::size_t k = 0; k < bumper_guards.size(); ++k) {  // bumpers are switches: read on every call
     if (!force && t_s >= bumper_skip_from_s[k]) {
       stampOnly(f.bumpers[k], t_s);
       continue;
     }
     bool contact = false;
-    if (contacts.inContact(X, bumper_fp[k])) {
+    world::ContactGuard& strip = bumper_guards[k];
+    if (strip.inContact(contacts, X)) {
       // A pit under the strip is not something a bumper can feel.
-      for (const world::Contact& ct : contacts.contacts(X, bumper_fp[k])) contact = contact || ct.kind != 3;
+      for (const world::Contact& ct : contacts.contacts(X, strip.footprint())) contact = contact || ct.kind != 3;
     }
     f.bumpers[k].contact = contact;
     f.bumpers[k].t_s = t_s;

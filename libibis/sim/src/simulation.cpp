@@ -10,6 +10,7 @@ Simulation::Simulation(const world::World& world, const sensors::RobotDescriptio
       suite_(robot.sensors, world, run_rng),
       contact_(suite_.obstacleGrid()),  // one obstacle grid for the sensors and the body
       footprint_(robot.platform.footprint()),
+      body_guard_(footprint_),
       frame_(suite_.makeFrame()) {
   suite_.sample(platform_.state(), 0.0, frame_);
 }
@@ -17,7 +18,7 @@ Simulation::Simulation(const world::World& world, const sensors::RobotDescriptio
 void Simulation::step(const WheelSpeeds& cmd, double dt_s) {
   const robot::PlatformState before = platform_.state();
   platform_.step(cmd, dt_s);
-  const bool contact = contact_.inContact(platform_.state().X_WB, footprint_);
+  const bool contact = body_guard_.inContact(contact_, platform_.state().X_WB);
   if (contact) {
     // The body stops at the obstacle: keep the pre-step pose, zero the wheels, advance time.
     robot::PlatformState blocked = before;

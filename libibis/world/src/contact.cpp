@@ -244,4 +244,17 @@ bool ClearanceBound::above(const Pose2& X_WB, double level_m) const {
   return clearance_last_m_ - moved_m - kMargin_m > level_m;
 }
 
+bool ContactGuard::inContact(const ContactChecker& checker, const Pose2& X_WB) {
+  if (bound_.above(X_WB, 0.0)) return false;
+  if (plain_calls_left_ > 0) {
+    --plain_calls_left_;
+    return checker.inContact(X_WB, fp_);
+  }
+  const double clearance_m = checker.clearance(X_WB, fp_, kProbe_m);
+  bound_.set(X_WB, clearance_m);
+  if (clearance_m >= kNear_m) return false;
+  plain_calls_left_ = kPlainCallsNear;
+  return checker.inContact(X_WB, fp_);
+}
+
 }  // namespace ibis::world

@@ -357,5 +357,37 @@ TEST(ClearanceBound, TrackedMinimumEqualsTheExactMinimum) {
   EXPECT_LT(computed, kSteps * 6 / 10);  // and many poses needed no exact clearance (not while it shrinks)
 }
 
+// ContactGuard answers exactly as inContact along paths that touch, press against and leave
+// obstacles (random walks with small steps and pose jumps), for the body and a thin strip.
+TEST(ContactGuard, SameAnswersAsInContactAlongPaths) {
+  Rng rng = Rng(21).child("test/contact_guard");
+  World w = emptyWorld();
+  for (int i = 0; i < 60; ++i) {
+    const double x = rng.uniform(-15, 15), y = rng.uniform(-15, 15);
+    if (i % 2 == 0) w.boxes.push_back(box(x, y, rng.uniform(0.2, 2), rng.uniform(0.2, 2), rng.uniform(-kPi, kPi)));
+    else w.cylinders.push_back(cyl(x, y, rng.uniform(0.1, 1.0)));
+  }
+  const ContactChecker checker(w);
+  const Footprint strip{0.1, 0.85, 0.95, 0.65};
+  for (const Footprint& fp : {kBody, strip}) {
+    ContactGuard guard(fp);
+    Pose2 X{0, 0, 0};
+    int contacts = 0, skipped = 0;
+    for (int i = 0; i < 40000; ++i) {
+      if (i % 2000 == 0) X = Pose2{rng.uniform(-15, 15), rng.uniform(-15, 15), rng.uniform(-kPi, kPi)};
+      const double step = rng.bernoulli(0.1) ? 0.0 : 0.012;  // sometimes standing still
+      X = Pose2{X.x_m + step * std::cos(X.yaw_rad), X.y_m + step * std::sin(X.yaw_rad),
+                wrapAngle(X.yaw_rad + rng.uniform(-0.05, 0.05))};
+      const bool exact = checker.inContact(X, fp);
+      const double clearance = checker.clearance(X, fp, 0.5);
+      ASSERT_EQ(guard.inContact(checker, X), exact) << i;
+      contacts += exact;
+      skipped += clearance > 0.05 ? 1 : 0;
+    }
+    EXPECT_GT(contacts, 200);   // the paths do run into obstacles
+    EXPECT_GT(skipped, 20000);  // and spend most of the time clear of them
+  }
+}
+
 }  // namespace
 }  // namespace ibis::world

@@ -52,6 +52,7 @@ class Simulation {
   sensors::SensorSuite suite_;
   world::ContactChecker contact_;
   Footprint footprint_;
+  world::ContactGuard body_guard_;  ///< the per-step contact test (same answers, cheaper)
   SensorFrame frame_;
   int collisions_{0};
   bool in_contact_{false};

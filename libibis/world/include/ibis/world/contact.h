@@ -73,4 +73,26 @@ class ClearanceBound {
   double clearance_last_m_;
 };
 
+/// ContactChecker::inContact for one footprint that moves a little between calls (the body, a
+/// bumper strip), with the same answers at a fraction of the cost: a ClearanceBound proves "no
+/// contact" at poses that cannot have reached an obstacle since the last probe; a probe is one
+/// clearance query within probe_m. Close to an obstacle (the last probe under near_m) it tests
+/// plainly for a few calls before probing again, so a robot pressed against a wall pays no more
+/// than before. One guard per footprint and caller.
+class ContactGuard {
+ public:
+  explicit ContactGuard(const Footprint& fp) : fp_(fp), bound_(fp) {}
+  [[nodiscard]] bool inContact(const ContactChecker& checker, const Pose2& X_WB);
+  [[nodiscard]] const Footprint& footprint() const { return fp_; }
+
+  static constexpr double kProbe_m = 1.0;
+  static constexpr double kNear_m = 0.02;
+  static constexpr int kPlainCallsNear = 10;
+
+ private:
+  Footprint fp_;
+  ClearanceBound bound_;
+  int plain_calls_left_{0};
+};
+
 }  // namespace ibis::world
