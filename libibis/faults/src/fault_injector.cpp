@@ -208,10 +208,15 @@ void process(Channel<R>& ch, const R& ideal, double t_s) {
     ch.last = ideal;
     return;
   }
+  FaultRt<R>* delayed = ch.delayed >= 0 ? &ch.faults[static_cast<std::size_t>(ch.delayed)] : nullptr;
+  if (!ideal.fresh && delayed == nullptr) {
+    // Nothing to deliver and nothing to buffer: no fault acts (each acts on a delivery only).
+    ch.last.fresh = false;
+    return;
+  }
   ch.env.t_s = t_s;
   bool deliver = ideal.fresh;
   ch.work = ideal;
-  FaultRt<R>* delayed = ch.delayed >= 0 ? &ch.faults[static_cast<std::size_t>(ch.delayed)] : nullptr;
   if (delayed != nullptr) {
     FaultRt<R>& f = *delayed;
     if (ideal.fresh) {  // buffer every ideal sample, so the delay is in force from onset on
@@ -280,6 +285,29 @@ void process(Channel<R>& ch, const R& ideal, double t_s) {
 double rateOf(const FaultSpec& f, const SensorRegistry& registry) {
   const double r = registry.at(f.id).rate_hz;
   return r > 0.0 ? r : 1000.0;
+}
+
+/// out = ideal, without copying the scan's beams when they cannot have changed: the sensors
+/// write a scan's values only with a fresh sample, so a stale scan still holds the values `out`
+/// received with it (apply() is the only writer of `out`). No allocation once out is sized.
+void copyFrame(const SensorFrame& ideal, SensorFrame& out) {
+  const bool scan_unchanged = !ideal.scan.fresh && out.scan.t_s == ideal.scan.t_s &&
+                              out.scan.range_m.size() == ideal.scan.range_m.size() &&
+                              out.scan.valid.size() == ideal.scan.valid.size();
+  if (scan_unchanged) {
+    out.scan.fresh = false;
+  } else {
+    out.scan = ideal.scan;
+  }
+  out.t_s = ideal.t_s;
+  out.ranges = ideal.ranges;
+  out.radars = ideal.radars;
+  out.bumpers = ideal.bumpers;
+  out.gps = ideal.gps;
+  out.compass = ideal.compass;
+  out.inclinometer = ideal.inclinometer;
+  out.imu = ideal.imu;
+  out.odometry = ideal.odometry;
 }
 
 }  // namespace
@@ -413,7 +441,7 @@ void FaultInjector::apply(const SensorFrame& ideal, double t_s, SensorFrame& out
                                  faults_[i].type});
     m.was_active[i] = a ? 1 : 0;
   }
-  out = ideal;  // no allocation once out has the suite's sizes
+  copyFrame(ideal, out);
   if (!m.scan.faults.empty()) {
     IBIS_CHECK(ideal.scan.range_m.size() == m.scan.work.range_m.size() &&
                    ideal.scan.valid.size() == m.scan.work.range_m.size(),

@@ -174,13 +174,14 @@ class Ekf final : public mrpt::bayes::CKalmanFilterCapable<6, 2, 0, 3, double> {
     std::vector<int> data_association;
     OnGetObservationsAndDataAssociation(Z_, data_association, predictions_, S_, kWholeState, R);
     if (!Z_.empty()) {
-      KFVector ytilde(OBS_SIZE);
+      KFVector& ytilde = ytilde_;
+      ytilde.resize(OBS_SIZE);
       dh_dx_.setZero(OBS_SIZE, VEH_SIZE);
       dh_dx_ = Hx_;
       KFArray_OBS ytilde_i = Z_[0];
       OnSubstractObservationVectors(ytilde_i, predictions_[0]);
       for (size_t k = 0; k < OBS_SIZE; k++) ytilde[k] = ytilde_i[k];
-      const KFMatrix S_observed = S_;
+      const KFMatrix& S_observed = S_;  // the whole prediction: one observation, no landmarks
       K_.setSize(m_pkk.rows(), S_observed.cols());
       K_.asEigen() = m_pkk.asEigen() * dh_dx_.asEigen().transpose();
       S_inv_ = S_observed.inverse_LLt();
@@ -320,6 +321,7 @@ class Ekf final : public mrpt::bayes::CKalmanFilterCapable<6, 2, 0, 3, double> {
   vector_KFArray_OBS predictions_, Z_;
   KFMatrix_OxV Hx_;
   KFMatrix S_, K_, S_inv_, dh_dx_, I_minus_KH_;
+  KFVector ytilde_;
 };
 
 }  // namespace

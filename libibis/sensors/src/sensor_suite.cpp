@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <string>
@@ -420,9 +421,24 @@ void enuToGeodetic(const GeodeticOrigin& origin, const Vec3& p_enu_m, double& la
 }
 
 Vec3 geodeticToEnu(const GeodeticOrigin& origin, double latitude_deg, double longitude_deg, double height_m) {
+  // One fix is converted by the filter and again by the integrity monitor (and MRPT's conversion
+  // works in long double): remember the last call. A pure function, so the memo changes no bit.
+  struct Call {
+    GeodeticOrigin origin;
+    double lat, lon, h;
+    Vec3 enu;
+    bool valid{false};
+  };
+  thread_local Call last;
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };  // bits: -0 is not +0
+  if (last.valid && same(last.lat, latitude_deg) && same(last.lon, longitude_deg) && same(last.h, height_m) &&
+      same(last.origin.latitude_deg, origin.latitude_deg) && same(last.origin.longitude_deg, origin.longitude_deg) &&
+      same(last.origin.height_m, origin.height_m))
+    return last.enu;
   mrpt::math::TPoint3D enu;
   topo::geodeticToENU_WGS84(topo::TGeodeticCoords(latitude_deg, longitude_deg, height_m), enu, toMrpt(origin));
-  return {enu.x, enu.y, enu.z};
+  last = Call{origin, latitude_deg, longitude_deg, height_m, Vec3(enu.x, enu.y, enu.z), true};
+  return last.enu;
 }
 
 }  // namespace ibis::sensors

@@ -237,8 +237,10 @@ void ClearanceBound::set(const Pose2& X_WB, double clearance_m) {
 }
 
 bool ClearanceBound::above(const Pose2& X_WB, double level_m) const {
-  const double moved_m = (X_WB.position() - X_last_.position()).norm() +
-                         corner_radius_m_ * std::abs(wrapAngle(X_WB.yaw_rad - X_last_.yaw_rad));
+  // The turn is at most |dyaw| and at most pi (wrapping the difference would be exact but costs
+  // an fmod per call; the looser bound only matters at the +-pi seam).
+  const double turn_rad = std::min(std::abs(X_WB.yaw_rad - X_last_.yaw_rad), kPi);
+  const double moved_m = (X_WB.position() - X_last_.position()).norm() + corner_radius_m_ * turn_rad;
   // The margin covers the rounding of the exact clearances (far below a micrometre).
   constexpr double kMargin_m = 1e-9;
   return clearance_last_m_ - moved_m - kMargin_m > level_m;
