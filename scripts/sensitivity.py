@@ -232,6 +232,22 @@ def analyse(spec, problem, X, y, n_rows):
                                num_levels=spec["levels"], seed=spec["sampling_seed"]))
 
 
+def analyse_all(spec, problem, X, Y, half, jobs):
+    """Every output at N and at N/2; with jobs > 1 in that many processes (SALib's bootstrap is
+    seeded, so the indices are the same whichever process computes them)."""
+    tasks = [(o, n) for o in Y for n in (len(Y[o]), half)]
+    if jobs and jobs > 1:
+        from concurrent.futures import ProcessPoolExecutor
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            futures = {t: pool.submit(analyse, spec, problem, X, Y[t[0]], t[1]) for t in tasks}
+            done = {t: f.result() for t, f in futures.items()}
+    else:
+        done = {t: analyse(spec, problem, X, Y[t[0]], t[1]) for t in tasks}
+    results = {o: done[(o, len(Y[o]))] for o in Y}
+    halves = {o: done[(o, half)] for o in Y}
+    return results, halves
+
+
 def f4(v):
     return "" if v is None or not np.isfinite(v) else f"{v:.4f}"
 
@@ -357,8 +373,7 @@ def main(argv=None):
     D = len(factors)
     per_base = (2 * D + 2 if spec["second_order"] else D + 2) if spec["method"] == "sobol" else D + 1
     half = (spec["samples"] // 2) * per_base
-    results = {o: analyse(spec, problem, X, y, len(y)) for o, y in Y.items()}
-    halves = {o: analyse(spec, problem, X, y, half) for o, y in Y.items()}
+    results, halves = analyse_all(spec, problem, X, Y, half, a.jobs or os.cpu_count() or 1)
     write_tables(spec, problem, results, halves, out)
     charts(spec, problem, results, out)
     print(report(spec, problem, results, halves, len(X), out))

@@ -4,7 +4,8 @@
 #     ST = 0.558, 0.442, 0.244) within 0.05, and S13 = 0.244;
 #  2. on the robot, a factor that cannot act (the front radar's failure time) gets ST = 0
 #     within its interval while the scanner's does not;
-#  3. a bad spec is refused with exit 2 naming the file and key.
+#  3. a bad spec is refused with exit 2 naming the file and key;
+#  4. the indices do not depend on --jobs (the analysis runs in that many processes).
 set -u
 IBIS=$1
 SRC=$2
@@ -34,6 +35,11 @@ if abs(s2[("x1", "x3")] - 0.2437) > 0.08:
 PYEOF
 grep -q "^## y" "$tmp/ish/report.md" || fail "no report section for y"
 [ "$(head -c 8 "$tmp/ish/y.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "no bar chart"
+# The analysis runs in --jobs processes: one process gives the same indices and report.
+"$IBIS" sensitivity "$SRC/test/data/sensitivity/ishigami.yaml" --out "$tmp/ish1" --jobs 1 > /dev/null || fail "ishigami --jobs 1"
+for f in indices.csv S2.csv report.md; do
+  cmp -s "$tmp/ish/$f" "$tmp/ish1/$f" || fail "ishigami $f differs between --jobs 2 and --jobs 1"
+done
 
 "$IBIS" sensitivity "$SRC/test/data/sensitivity/inert.yaml" --out "$tmp/inert" --jobs 2 > /dev/null || fail "inert run"
 "$PY" - "$tmp/inert" <<'PYEOF' || fail "a factor that cannot act"
