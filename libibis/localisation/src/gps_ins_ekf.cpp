@@ -158,42 +158,81 @@ class Ekf final : public mrpt::bayes::CKalmanFilterCapable<6, 2, 0, 3, double> {
 
   /// An observation-only iteration: what runOneKalmanIteration() does for this filter when the
   /// transition model skips the prediction (kfEKFNaive, analytic Jacobian, one observation, no
-  /// landmarks): the same MRPT matrix operations in the same order, so the same bits, without the
-  /// debug line that iteration formats every time (MRPT_LOG_DEBUG(mrpt::format(...)) is
-  /// evaluated at any log level: 40 % of an update's cost).
+  /// landmarks), computed on fixed arrays in the order MRPT's dynamic matrices compute it (each
+  /// product coefficient a sequential sum a0 b0 + a1 b1 + ..., as Eigen evaluates products this
+  /// small; S^-1 as Eigen's LLT solve does it), so the same bits: without the debug line MRPT
+  /// formats every iteration at any log level, its heap matrices and its size checks (together
+  /// 13,000 instructions an update against about 1,000 here). GpsInsLocaliser's
+  /// useWholeMrptIterations runs MRPT's iteration instead; a test compares the two bit for bit.
   void updateOnly() {
-    constexpr size_t OBS_SIZE = 2, VEH_SIZE = 6;
     static const std::vector<size_t> kNoLandmarks, kWholeState{0};
     KFMatrix_OxO R;
     OnGetObservationNoise(R);
     OnObservationModel(kNoLandmarks, predictions_);
     KFMatrix_OxF Hy;
-    OnObservationJacobians(0, Hx_, Hy);
-    S_.setSize(OBS_SIZE, OBS_SIZE);
-    S_ = Hx_.asEigen() * m_pkk.asEigen() * Hx_.asEigen().transpose() + R.asEigen();
+    KFMatrix_OxV Hx;
+    OnObservationJacobians(0, Hx, Hy);
+    double P[6][6], H[2][6];
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) P[i][j] = m_pkk(i, j);
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 6; ++j) H[i][j] = Hx(i, j);
+    // S = (H P) H' + R
+    double HP[2][6];
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 6; ++j) {
+        double t = H[i][0] * P[0][j];
+        for (int k = 1; k < 6; ++k) t += H[i][k] * P[k][j];
+        HP[i][j] = t;
+      }
+    S_.setSize(2, 2);
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        double t = HP[i][0] * H[j][0];
+        for (int k = 1; k < 6; ++k) t += HP[i][k] * H[j][k];
+        S_(i, j) = t + R(i, j);
+      }
     std::vector<int> data_association;
     OnGetObservationsAndDataAssociation(Z_, data_association, predictions_, S_, kWholeState, R);
     if (!Z_.empty()) {
-      KFVector& ytilde = ytilde_;
-      ytilde.resize(OBS_SIZE);
-      dh_dx_.setZero(OBS_SIZE, VEH_SIZE);
-      dh_dx_ = Hx_;
-      KFArray_OBS ytilde_i = Z_[0];
-      OnSubstractObservationVectors(ytilde_i, predictions_[0]);
-      for (size_t k = 0; k < OBS_SIZE; k++) ytilde[k] = ytilde_i[k];
-      const KFMatrix& S_observed = S_;  // the whole prediction: one observation, no landmarks
-      K_.setSize(m_pkk.rows(), S_observed.cols());
-      K_.asEigen() = m_pkk.asEigen() * dh_dx_.asEigen().transpose();
-      S_inv_ = S_observed.inverse_LLt();
-      K_.asEigen() *= S_inv_.asEigen();
-      m_xkk.asEigen() += (K_ * ytilde).eval();
+      KFArray_OBS y = Z_[0];
+      OnSubstractObservationVectors(y, predictions_[0]);
+      // S^-1 from S's lower triangle: L L' = S, then L^-1 I forward (times 1/L_ii), then L'^-1.
+      const double L00 = std::sqrt(S_(0, 0)), L10 = S_(1, 0) / L00;
+      const double L11 = std::sqrt(S_(1, 1) - L10 * L10);
+      const double a0 = 1.0 / L00, a1 = 1.0 / L11;
+      const double z00 = 1.0 * a0, z01 = 0.0 * a0;
+      const double z10 = (0.0 - L10 * z00) * a1, z11 = (1.0 - L10 * z01) * a1;
+      double Si[2][2];
+      Si[1][0] = z10 * a1;
+      Si[1][1] = z11 * a1;
+      Si[0][0] = (z00 - Si[1][0] * L10) * a0;
+      Si[0][1] = (z01 - Si[1][1] * L10) * a0;
+      // K = (P H') S^-1
+      double K[6][2];
+      for (int i = 0; i < 6; ++i) {
+        double PHt[2];
+        for (int j = 0; j < 2; ++j) {
+          double t = P[i][0] * H[j][0];
+          for (int k = 1; k < 6; ++k) t += P[i][k] * H[j][k];
+          PHt[j] = t;
+        }
+        for (int j = 0; j < 2; ++j) K[i][j] = PHt[0] * Si[0][j] + PHt[1] * Si[1][j];
+      }
+      for (int i = 0; i < 6; ++i) m_xkk[i] += K[i][0] * y[0] + K[i][1] * y[1];
       // P = (I - K H) P
-      I_minus_KH_.matProductOf_AB(K_, dh_dx_);
-      const size_t n = I_minus_KH_.cols();
-      for (size_t r = 0; r < n; r++)
-        for (size_t c = 0; c < n; c++)
-          I_minus_KH_(r, c) = r == c ? -I_minus_KH_(r, c) + 1.0 : -I_minus_KH_(r, c);
-      m_pkk = I_minus_KH_ * m_pkk;
+      double A[6][6];
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) {
+          const double kh = K[i][0] * H[0][j] + K[i][1] * H[1][j];
+          A[i][j] = i == j ? -kh + 1.0 : -kh;
+        }
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) {
+          double t = A[i][0] * P[0][j];
+          for (int k = 1; k < 6; ++k) t += A[i][k] * P[k][j];
+          m_pkk(i, j) = t;
+        }
     }
     OnNormalizeStateVector();
     OnPostIteration();
@@ -317,11 +356,9 @@ class Ekf final : public mrpt::bayes::CKalmanFilterCapable<6, 2, 0, 3, double> {
   double gate_chi2_{0.0};
   mutable bool gated_out_{false};
   bool whole_iterations_{false};  ///< GpsInsLocaliser::useWholeMrptIterations
-  // updateOnly()'s work matrices (kept, as the base class keeps its own, to reuse their storage).
+  // updateOnly()'s work space (kept, to reuse its storage).
   vector_KFArray_OBS predictions_, Z_;
-  KFMatrix_OxV Hx_;
-  KFMatrix S_, K_, S_inv_, dh_dx_, I_minus_KH_;
-  KFVector ytilde_;
+  KFMatrix S_;
 };
 
 }  // namespace
