@@ -138,14 +138,15 @@ const SensorHealth& FailureDetector::update(const SensorFrame& f, double t_s) {
     IBIS_CHECK(s.range_m.size() == beams && s.valid.size() == beams, "scan size does not match the scanner spec");
     if (newSample(scan_, s.fresh, s.t_s, t_s)) {
       int n_sentinel = 0, n_out = 0;
+      const double sentinel_m = p_.sentinel_m, tolerance_m = p_.sentinel_tolerance_m, range_max_m = scan_.range_max_m;
       for (std::size_t i = 0; i < beams; ++i) {
         const double r = s.range_m[i];
         bool drop = false;
         if (s.valid[i]) {
-          if (isSentinel(r)) {
+          if (std::fabs(r - sentinel_m) <= tolerance_m) {  // isSentinel, kept in registers
             ++n_sentinel;
             drop = true;
-          } else if (!std::isfinite(r) || r < beam_min_m_[i] || r > scan_.range_max_m) {
+          } else if (!std::isfinite(r) || r < beam_min_m_[i] || r > range_max_m) {
             drop = true;
           }
         }
@@ -157,11 +158,12 @@ const SensorHealth& FailureDetector::update(const SensorFrame& f, double t_s) {
       if (n_sentinel >= need) fail(scan_, FailureCause::Sentinel, t_s);
       sampleVerdict(scan_, n_sentinel < need && n_out < need, n_out >= need && n_sentinel < need, t_s);
     }
-    for (std::size_t i = 0; i < beams; ++i)
-      if (beam_dropped_[i]) {
-        filtered_.scan.range_m[i] = scan_.range_max_m;
-        filtered_.scan.valid[i] = 0;
-      }
+    if (dropped_beams_ > 0)  // the marks of the last sample apply to the frame's copy of it
+      for (std::size_t i = 0; i < beams; ++i)
+        if (beam_dropped_[i]) {
+          filtered_.scan.range_m[i] = scan_.range_max_m;
+          filtered_.scan.valid[i] = 0;
+        }
   }
   checkSilence(scan_, t_s);
   health_.scanner_failed = scan_.failed;
