@@ -3,6 +3,7 @@
 // same bit for bit while the skipped sensors' ideal values really stop being computed.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <string>
 
 #include "fault_test_suite.h"
@@ -51,6 +52,17 @@ TEST(ValuesReplacedTest, ABeamRangeOrAValueFaultDoesNotQualify) {
   EXPECT_TRUE(replaced("[{sensor: FR, type: delayed, delay_s: 0.5, onset_s: 0}]").empty());
   // Every beam named by a range is every beam.
   EXPECT_EQ(replaced("[{sensor: scanner, beams_deg: [-50, 50], type: comm_error, onset_s: 0}]").size(), 1U);
+}
+
+TEST(ValuesReplacedTest, SkippingIsRefusedForOtherSensorsAndUnknownIndices) {
+  const sensors::RobotDescription robot =
+      sensors::loadRobot(std::string(IBIS_SOURCE_DIR) + "/experiments/robots/ibis.yaml");
+  const world::World w;
+  sensors::SensorSuite suite(robot.sensors, w, Rng(1));
+  EXPECT_THROW(suite.skipValuesFrom(SensorId{SensorKind::Gps, 0}, 1.0), std::logic_error);
+  EXPECT_THROW(suite.skipValuesFrom(SensorId{SensorKind::Rangefinder, 7}, 1.0), std::logic_error);
+  EXPECT_THROW(suite.skipValuesFrom(SensorId{SensorKind::Radar, -1}, 1.0), std::logic_error);
+  EXPECT_NO_THROW(suite.skipValuesFrom(SensorId{SensorKind::Rangefinder, 6}, 1.0));
 }
 
 // A corridor of boxes the rays hit from every side, driven through along a curve.
