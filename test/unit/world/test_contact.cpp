@@ -293,18 +293,24 @@ TEST(PointInsideObstacle, GroundObstaclesAndHolesButNotOverhangs) {
 namespace ibis::world {
 namespace {
 
+// n obstacles, boxes and cylinders in turn, scattered over [-extent, extent]^2.
+World scattered(Rng& rng, int n, double extent_m) {
+  World w = emptyWorld();
+  for (int i = 0; i < n; ++i) {
+    const double x = rng.uniform(-extent_m, extent_m), y = rng.uniform(-extent_m, extent_m);
+    if (i % 2 == 0) w.boxes.push_back(box(x, y, rng.uniform(0.2, 2), rng.uniform(0.2, 2), rng.uniform(-kPi, kPi)));
+    else w.cylinders.push_back(cyl(x, y, rng.uniform(0.1, 1.0)));
+  }
+  return w;
+}
+
 // ClearanceBound: "above" is never claimed for a pose whose exact clearance is not above the
 // level (pose pairs from small to large motions, turns included, an offset body), and the
 // minimum tracked with it along a wandering path equals the minimum of the exact clearance at
 // every pose, while most poses are skipped.
 TEST(ClearanceBound, NeverClaimsAboveWrongly) {
   Rng rng = Rng(9).child("test/clearance_bound");
-  World w = emptyWorld();
-  for (int i = 0; i < 40; ++i) {
-    const double x = rng.uniform(-18, 18), y = rng.uniform(-18, 18);
-    if (i % 2 == 0) w.boxes.push_back(box(x, y, rng.uniform(0.2, 2), rng.uniform(0.2, 2), rng.uniform(-kPi, kPi)));
-    else w.cylinders.push_back(cyl(x, y, rng.uniform(0.1, 1.0)));
-  }
+  const World w = scattered(rng, 40, 18.0);
   const ContactChecker checker(w);
   Footprint offset = kBody;
   offset.x_offset_m = -0.3;
@@ -361,12 +367,7 @@ TEST(ClearanceBound, TrackedMinimumEqualsTheExactMinimum) {
 // obstacles (random walks with small steps and pose jumps), for the body and a thin strip.
 TEST(ContactGuard, SameAnswersAsInContactAlongPaths) {
   Rng rng = Rng(21).child("test/contact_guard");
-  World w = emptyWorld();
-  for (int i = 0; i < 60; ++i) {
-    const double x = rng.uniform(-15, 15), y = rng.uniform(-15, 15);
-    if (i % 2 == 0) w.boxes.push_back(box(x, y, rng.uniform(0.2, 2), rng.uniform(0.2, 2), rng.uniform(-kPi, kPi)));
-    else w.cylinders.push_back(cyl(x, y, rng.uniform(0.1, 1.0)));
-  }
+  const World w = scattered(rng, 60, 15.0);
   const ContactChecker checker(w);
   const Footprint strip{0.1, 0.85, 0.95, 0.65};
   for (const Footprint& fp : {kBody, strip}) {
