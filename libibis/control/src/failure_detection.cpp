@@ -81,7 +81,6 @@ void FailureDetector::reset() {
   started_ = false;
 }
 
-bool FailureDetector::isSentinel(double r) const { return std::fabs(r - p_.sentinel_m) <= p_.sentinel_tolerance_m; }
 
 bool FailureDetector::newSample(Channel& c, bool fresh, double stamp_t_s, double t_s) const {
   // Timestamps decide when the frame carries them; hand-made frames without them use `fresh`.
@@ -138,12 +137,12 @@ const SensorHealth& FailureDetector::update(const SensorFrame& f, double t_s) {
     IBIS_CHECK(s.range_m.size() == beams && s.valid.size() == beams, "scan size does not match the scanner spec");
     if (newSample(scan_, s.fresh, s.t_s, t_s)) {
       int n_sentinel = 0, n_out = 0;
-      const double sentinel_m = p_.sentinel_m, tolerance_m = p_.sentinel_tolerance_m, range_max_m = scan_.range_max_m;
+      const double range_max_m = scan_.range_max_m;
       for (std::size_t i = 0; i < beams; ++i) {
         const double r = s.range_m[i];
         bool drop = false;
         if (s.valid[i]) {
-          if (std::fabs(r - sentinel_m) <= tolerance_m) {  // isSentinel, kept in registers
+          if (isSentinel(r)) {
             ++n_sentinel;
             drop = true;
           } else if (!std::isfinite(r) || r < beam_min_m_[i] || r > range_max_m) {

@@ -287,29 +287,6 @@ double rateOf(const FaultSpec& f, const SensorRegistry& registry) {
   return r > 0.0 ? r : 1000.0;
 }
 
-/// out = ideal, without copying the scan's beams when they cannot have changed: the sensors
-/// write a scan's values only with a fresh sample, so a stale scan still holds the values `out`
-/// received with it (apply() is the only writer of `out`). No allocation once out is sized.
-void copyFrame(const SensorFrame& ideal, SensorFrame& out) {
-  const bool scan_unchanged = !ideal.scan.fresh && out.scan.t_s == ideal.scan.t_s &&
-                              out.scan.range_m.size() == ideal.scan.range_m.size() &&
-                              out.scan.valid.size() == ideal.scan.valid.size();
-  if (scan_unchanged) {
-    out.scan.fresh = false;
-  } else {
-    out.scan = ideal.scan;
-  }
-  out.t_s = ideal.t_s;
-  out.ranges = ideal.ranges;
-  out.radars = ideal.radars;
-  out.bumpers = ideal.bumpers;
-  out.gps = ideal.gps;
-  out.compass = ideal.compass;
-  out.inclinometer = ideal.inclinometer;
-  out.imu = ideal.imu;
-  out.odometry = ideal.odometry;
-}
-
 }  // namespace
 
 const char* toString(FaultLedger::Event e) { return e == FaultLedger::Event::Onset ? "onset" : "end"; }
@@ -441,7 +418,7 @@ void FaultInjector::apply(const SensorFrame& ideal, double t_s, SensorFrame& out
                                  faults_[i].type});
     m.was_active[i] = a ? 1 : 0;
   }
-  copyFrame(ideal, out);
+  out = ideal;  // no allocation once out has the suite's sizes
   if (!m.scan.faults.empty()) {
     IBIS_CHECK(ideal.scan.range_m.size() == m.scan.work.range_m.size() &&
                    ideal.scan.valid.size() == m.scan.work.range_m.size(),

@@ -12,9 +12,7 @@ namespace ibis::planning {
 using detail::angleInSweep;
 using detail::pointSegmentDistance;
 
-double footprintRadius(const Footprint& fp) {
-  return std::hypot(0.5 * fp.length_m + std::abs(fp.x_offset_m), 0.5 * fp.width_m);
-}
+double footprintRadius(const Footprint& fp) { return fp.cornerRadius_m(); }
 
 Vec2 InflatedObstacles::Rect::corner(int k) const {
   static constexpr double kSx[4] = {1.0, -1.0, -1.0, 1.0};

@@ -228,7 +228,7 @@ double ContactChecker::clearance(const Pose2& X_WB, const Footprint& fp, double 
 }
 
 ClearanceBound::ClearanceBound(const Footprint& fp)
-    : corner_radius_m_(std::hypot(std::abs(fp.x_offset_m) + 0.5 * fp.length_m, 0.5 * fp.width_m)),
+    : corner_radius_m_(fp.cornerRadius_m()),
       clearance_last_m_(-std::numeric_limits<double>::infinity()) {}
 
 void ClearanceBound::set(const Pose2& X_WB, double clearance_m) {

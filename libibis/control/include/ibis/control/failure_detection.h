@@ -16,6 +16,7 @@
 /// consecutive valid samples (0: never, as in the study).
 /// A new sample is recognised by `fresh` or by a changed `t_s`, so a detector stepped slower than
 /// the sensors still sees the latest sample. update() does not allocate after construction.
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -83,7 +84,7 @@ class FailureDetector {
   /// Counts a valid (vs invalid) sample for recovery and the out-of-envelope latch.
   void sampleVerdict(Channel& c, bool valid, bool out_of_envelope, double t_s) const;
   void checkSilence(Channel& c, double t_s) const;
-  [[nodiscard]] bool isSentinel(double r) const;
+  [[nodiscard]] bool isSentinel(double r) const { return std::fabs(r - p_.sentinel_m) <= p_.sentinel_tolerance_m; }
 
   DetectionParams p_;
   SensorSuiteSpec build_;

@@ -99,6 +99,10 @@ struct Footprint {
   double width_m{0.85};
   double height_m{0.95};
   double x_offset_m{0.0};
+  /// Distance from the body origin to the farthest corner: the radius of the smallest disc about
+  /// the origin that holds the footprint (planners inflate obstacles by it; a turn of dyaw moves
+  /// no footprint point farther than this times dyaw).
+  [[nodiscard]] double cornerRadius_m() const { return std::hypot(0.5 * length_m + std::abs(x_offset_m), 0.5 * width_m); }
 };
 
 /// The robot's body: a box length x width x height on the ground, centred on the body origin,

@@ -76,9 +76,9 @@ class ClearanceBound {
 /// ContactChecker::inContact for one footprint that moves a little between calls (the body, a
 /// bumper strip), with the same answers at a fraction of the cost: a ClearanceBound proves "no
 /// contact" at poses that cannot have reached an obstacle since the last probe; a probe is one
-/// clearance query within probe_m. Close to an obstacle (the last probe under near_m) it tests
-/// plainly for a few calls before probing again, so a robot pressed against a wall pays no more
-/// than before. One guard per footprint and caller.
+/// clearance query within kProbe_m. Close to an obstacle (the last probe under kNear_m) it tests
+/// plainly for kPlainCallsNear calls before probing again, so a robot pressed against a wall pays
+/// no more than before. One guard per footprint and caller.
 class ContactGuard {
  public:
   explicit ContactGuard(const Footprint& fp) : fp_(fp), bound_(fp) {}
