@@ -13,7 +13,7 @@
 #   robot         the skid-steer platform
 #   sensors       the robot file and the simulated sensor suite
 #   faults        the fault vocabulary, the injector, detection scoring
-#   control       the IBIS algorithm (links only core and io: it cannot see ground truth)
+#   control       the IBIS algorithm (links only core, io and MRPT's grid map and planner: it cannot see ground truth)
 #   teleop        teleoperation: scripted commands and operator models
 #   localisation  GPS/INS EKF, GPS integrity monitor, localisation metrics
 #   planning      reference paths (the only OMPL user)
@@ -58,7 +58,7 @@ file(READ ${IBIS_ROBOT_FILE} IBIS_DEFAULT_ROBOT_YAML)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${IBIS_ROBOT_FILE})
 configure_file(sensors/src/default_robot.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_robot.cpp @ONLY)
 target_sources(ibis_sensors PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/default_robot.cpp)
-ibis_module(control PUBLIC ibis_core PRIVATE ibis_io)
+ibis_module(control PUBLIC ibis_core PRIVATE ibis_io mrpt::nav mrpt::maps)
 ibis_module(teleop PUBLIC ibis_core PRIVATE ibis_io)
 ibis_module(faults PUBLIC ibis_core PRIVATE ibis_sensors ibis_io)
 ibis_module(localisation PUBLIC ibis_core ibis_robot PRIVATE ibis_sensors ibis_io mrpt::bayes mrpt::topography)

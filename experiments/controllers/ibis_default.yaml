@@ -116,3 +116,14 @@ robust:  # options beyond the study (docs/worlds.md#the-robust-controller); the 
   overhang_backoff_mps: 0.3  # backing-off speed while a kept overhang is in the turning sweep; m/s in [0, 2]
   deadlock_follow: false  # an overflow with nothing ahead follows the nearest obstacle on its side (the study stays in goal-seeking)
   deadlock_clearance_m: 2  # ... if one is within this of the footprint; m in (0, 100]
+  route_guidance: false  # steer for a point on the shortest route over the controller's own obstacle map (MRPT grid and wavefront planner), not straight for the goal
+  footprint_guard: false  # sweep the body along each command for its stopping time; a command that touches a perceived obstacle is replaced (half speed, turn on the spot, stop)
+  footprint_guard_margin_m: 0.1  # ... the body grown by this; m in [0, 2]
+  footprint_guard_decel_mps2: 1  # ... the braking assumed for the stopping time; m/s2 in (0, 20]
+  footprint_guard_latency_s: 0.5  # ... plus this (and at least this); s in [0, 10]
+  route:  # the route guidance's map and planner
+    resolution_m: 0.1  # grid cell size; m in [0.02, 1]
+    radius_m: 0.75  # obstacles are grown by this disc before planning; m in [0, 5]
+    margin_m: 8  # the grid covers the box of the start and the goal grown by this; m in [1, 100]
+    lookahead_m: 2  # sub-behaviour 1 steers for the route point this far along it; m in [0.1, 50]
+    replan_s: 1  # a new route at least this often (sooner when a new obstacle lies on it); s in [0, 100]

@@ -27,7 +27,9 @@ IbisController::IbisController(const ControllerParams& params, const SensorSuite
       vfh_(params.vfh, robot_build.scanner),
       braitenberg_(params.braitenberg, robot_build.rangefinders),
       tank_(params.water_tank, leaveRule(params.robust)),
-      detector_(params.detection, robot_build) {
+      detector_(params.detection, robot_build),
+      route_(params.robust.route),
+      guard_(params.robust, robot_build.body, track_eff_m_) {
   const SubBehaviourResources resources{params_, build_, vfh_, braitenberg_};
   for (Slot slot : kSlots) {
     const auto j = static_cast<std::size_t>(slot);
@@ -58,6 +60,7 @@ void IbisController::reset() {
   last_command_ = WheelSpeeds{};
   stall_since_s_ = -1.0;
   backing_off_ = false;
+  route_.reset();
   mode_ = Mode::Semiautonomy;
   teleop_reason_.clear();
   has_last_t_ = false;
@@ -66,6 +69,14 @@ void IbisController::reset() {
   health_.scanner_failed = false;
   std::fill(health_.rangefinder_failed.begin(), health_.rangefinder_failed.end(), false);
   std::fill(excluded_.begin(), excluded_.end(), false);
+}
+
+void IbisController::setOperatingArea(const Vec2& min_W, const Vec2& max_W) {
+  // The route keeps the centre this far inside: the footprint's corners stay in the area when the
+  // robot passes the grown border at the route's disc.
+  constexpr double kAreaMargin_m = 0.1;
+  const double half_diagonal_m = std::hypot(build_.body.halfLength_m(), build_.body.halfWidth_m());
+  route_.setArea(min_W, max_W, std::max(0.0, half_diagonal_m - params_.robust.route.radius_m) + kAreaMargin_m);
 }
 
 void IbisController::mergeHealth(const SensorHealth& forced) {
@@ -264,6 +275,14 @@ WheelSpeeds IbisController::backOff() const {
   return {-v, -v};
 }
 
+WheelSpeeds IbisController::guardFootprint(const Pose2& X_WB, const WheelSpeeds& u) {
+  // The guarded points: this step's, and with route guidance every cell of the map within reach
+  // (the blind-sector memory forgets; a wall beside a robot that dithered there does not go away).
+  guarded_.assign(points_.begin(), points_.end());
+  if (params_.robust.route_guidance) route_.occupiedNear(X_WB, guard_.reach_m(params_.semiautonomy_speed_max_mps), guarded_);
+  return guard_.guard(guarded_, u);
+}
+
 bool IbisController::driveStalled(const ControllerInput& in) {
   const RobustParams& rp = params_.robust;
   if (in.sensors == nullptr || in.sensors->odometry.t_s < 0.0) return false;
@@ -380,7 +399,10 @@ void IbisController::decideBehaviour(const ControllerInput& in, StepContext& ctx
   s.goal_bearing_clear = bearingClear(ctx.goal_bearing_rad, ctx.goal_distance_m, ctx.scanner_ok);
   s.speed_mps = in.speed_mps;
   if (!ctx.scanner_ok) s.obstacle_side = nearestHazardSide();
-  if (params_.robust.deadlock_follow && !s.obstacle_ahead) {
+  // A route around what was seen is the way out of a local minimum: while one exists, an overflow
+  // does not hand over to a follow behaviour (it would leave the route for the wall).
+  if (ctx.routed) s.obstacle_ahead = false;
+  if (params_.robust.deadlock_follow && !s.obstacle_ahead && !ctx.routed) {
     double clearance_m = 0.0;
     const int side = nearestHazardSide(&clearance_m);
     if (clearance_m < params_.robust.deadlock_clearance_m) {  // something to follow beside the robot
@@ -424,6 +446,19 @@ WheelSpeeds IbisController::weightedSum(const ControllerOutput& out) const {
   return {ul, ur};
 }
 
+void IbisController::guideByRoute(const ControllerInput& in, StepContext& ctx) {
+  // Every perceived obstacle point marks the map (the live scan, the kept points, the
+  // rangefinder hazards); the sub-behaviours and the WaterTank then see the carrot as their goal
+  // and the route's remaining length as the goal distance. No route: the study's straight line.
+  route_.observe(in.X_WB_estimate, in.goal_W, points_.data(), points_.size());
+  const std::optional<RouteGuide::Guidance> g = route_.guide(in.X_WB_estimate, in.goal_W, in.t_s);
+  if (route_.distanceJump_m() != 0.0) tank_.shiftDistance(route_.distanceJump_m());
+  if (!g) return;
+  ctx.routed = true;
+  ctx.goal_bearing_rad = goalHeadingError(in.X_WB_estimate, g->carrot_W);
+  ctx.goal_distance_m = std::max(ctx.goal_distance_m, g->remaining_m);
+}
+
 ControllerOutput IbisController::step(const ControllerInput& in) {
   const ControllerOutput out = decide(in);
   last_command_ = out.command;
@@ -460,12 +495,14 @@ ControllerOutput IbisController::decide(const ControllerInput& in) {
   ctx.scanner_ok = scanner_ok;
   ctx.v_cap_mps = params_.semiautonomy_speed_max_mps;
   ctx.track_eff_m = track_eff_m_;
+  if (params_.robust.route_guidance) guideByRoute(in, ctx);
   for (auto& sb : sub_) sb->prepare(ctx);  // the speed law V (sub-behaviour 2) before the WaterTank
   out.nearest_obstacle_m = ctx.nearest_obstacle_m;
   out.speed_law_mps = ctx.speed_mps;
   decideBehaviour(in, ctx, out);
   for (std::size_t j = 0; j < sub_.size(); ++j) out.sub_behaviour[j] = sub_[j]->wheels(ctx, out);
   out.command = weightedSum(out);
+  if (params_.robust.footprint_guard) out.command = guardFootprint(in.X_WB_estimate, out.command);
   backing_off_ = params_.robust.overhang_keep && overhangInSweep(in.X_WB_estimate);
   if (backing_off_) out.command = backOff();
   return out;

@@ -199,6 +199,17 @@ std::vector<io::Field<P>> robustRows() {
       real<P>(IBIS_FIELD(P, robust.overhang_backoff_mps), "m/s", Range::closed(0, 2), "backing-off speed while a kept overhang is in the turning sweep"),
       boolean<P>(IBIS_FIELD(P, robust.deadlock_follow), "an overflow with nothing ahead follows the nearest obstacle on its side (the study stays in goal-seeking)"),
       real<P>(IBIS_FIELD(P, robust.deadlock_clearance_m), "m", Range::above(0, 100), "... if one is within this of the footprint"),
+      boolean<P>(IBIS_FIELD(P, robust.route_guidance), "steer for a point on the shortest route over the controller's own obstacle map (MRPT grid and wavefront planner), not straight for the goal"),
+      boolean<P>(IBIS_FIELD(P, robust.footprint_guard), "sweep the body along each command for its stopping time; a command that touches a perceived obstacle is replaced (half speed, turn on the spot, stop)"),
+      real<P>(IBIS_FIELD(P, robust.footprint_guard_margin_m), "m", Range::closed(0, 2), "... the body grown by this"),
+      real<P>(IBIS_FIELD(P, robust.footprint_guard_decel_mps2), "m/s2", Range::above(0, 20), "... the braking assumed for the stopping time"),
+      real<P>(IBIS_FIELD(P, robust.footprint_guard_latency_s), "s", Range::closed(0, 10), "... plus this (and at least this)"),
+      section<P>("robust.route", "the route guidance's map and planner"),
+      real<P>(IBIS_FIELD(P, robust.route.resolution_m), "m", Range::closed(0.02, 1), "grid cell size"),
+      real<P>(IBIS_FIELD(P, robust.route.radius_m), "m", Range::closed(0, 5), "obstacles are grown by this disc before planning"),
+      real<P>(IBIS_FIELD(P, robust.route.margin_m), "m", Range::closed(1, 100), "the grid covers the box of the start and the goal grown by this"),
+      real<P>(IBIS_FIELD(P, robust.route.lookahead_m), "m", Range::closed(0.1, 50), "sub-behaviour 1 steers for the route point this far along it"),
+      real<P>(IBIS_FIELD(P, robust.route.replan_s), "s", Range::closed(0, 100), "a new route at least this often (sooner when a new obstacle lies on it)"),
   };
 }
 #undef IBIS_WEIGHTS

@@ -24,6 +24,12 @@ void WaterTank::reset() {
   switched_ = false;
 }
 
+void WaterTank::shiftDistance(double d_m) {
+  prev_e_m_ += d_m;
+  e_switch_m_ += d_m;
+  e_best_m_ += d_m;
+}
+
 void WaterTank::setBehaviour(Behaviour b, double e_m) {
   switched_ = b != behaviour_;
   behaviour_ = b;

@@ -20,6 +20,10 @@ class IbisDriver final : public Driver {
   explicit IbisDriver(const DriverContext& c)
       : nav_(c.robot, &c.sensors, c.spec.controller, c.spec.robot.sensors) {
     nav_.initialize();
+    // The world's bounds are the mission's operating area (the run ends when the robot leaves
+    // them); only the route guidance uses it.
+    const world::Bounds& b = c.spec.world.bounds;
+    nav_.setOperatingArea({b.x_min_m, b.y_min_m}, {b.x_max_m, b.y_max_m});
   }
   void start(const Vec2& goal_W, double tolerance_m) override { nav_.navigateTo(goal_W, tolerance_m); }
   const control::ControllerOutput* step() override {

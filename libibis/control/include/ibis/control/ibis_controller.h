@@ -33,7 +33,9 @@
 #include "ibis/control/braitenberg.h"
 #include "ibis/control/controller.h"
 #include "ibis/control/failure_detection.h"
+#include "ibis/control/footprint_guard.h"
 #include "ibis/control/params.h"
+#include "ibis/control/route_guide.h"
 #include "ibis/control/sub_behaviour.h"
 #include "ibis/control/vfh.h"
 #include "ibis/control/wall_follow.h"
@@ -80,11 +82,18 @@ class IbisController {
   /// True while a remembered overhang lies in the turning sweep ahead and the robot backs off
   /// (params.robust.overhang_keep).
   [[nodiscard]] bool backingOffOverhang() const { return backing_off_; }
+  /// The mission's operating area (world frame), for the route guidance: its routes keep the
+  /// whole footprint inside. Without it the route map is the start-goal box grown by a margin.
+  void setOperatingArea(const Vec2& min_W, const Vec2& max_W);
+  /// The route guidance's map and route (params.robust.route_guidance).
+  [[nodiscard]] const RouteGuide& routeGuide() const { return route_; }
 
  private:
   /// One step's output (step() keeps its command for the stall detection).
   ControllerOutput decide(const ControllerInput& in);
   [[nodiscard]] bool latched() const;
+  /// robust.route_guidance: maps this step's obstacle points, points ctx at the route's carrot.
+  void guideByRoute(const ControllerInput& in, StepContext& ctx);
   [[nodiscard]] bool bearingClear(double bearing_rad, double goal_distance_m, bool scanner_ok) const;
   /// health_ = detected OR forced; excluded_ = failed OR this sample dropped by the envelope filter.
   void mergeHealth(const SensorHealth& forced);
@@ -109,6 +118,8 @@ class IbisController {
   [[nodiscard]] bool overhangInSweep(const Pose2& X_WB) const;
   /// Straight back at robust.overhang_backoff_mps (0 with an obstacle close behind).
   [[nodiscard]] WheelSpeeds backOff() const;
+  /// robust.footprint_guard: u checked against this step's points and the mapped cells nearby.
+  [[nodiscard]] WheelSpeeds guardFootprint(const Pose2& X_WB, const WheelSpeeds& u);
   /// Free distance along bearing in the path corridor (nearest obstacle point ahead within
   /// speed.corridor_half_width_m of the line), up to cap_m: the one corridor test of the
   /// controller (bearingClear, rangefinderTarget, the DistBug leave rule).
@@ -153,6 +164,9 @@ class IbisController {
   WheelSpeeds last_command_;              ///< the command of the previous step (stall detection)
   double stall_since_s_{-1.0};            ///< start of the current stall (< 0: none)
   bool backing_off_{false};
+  RouteGuide route_;  ///< robust.route_guidance: own obstacle map and route
+  FootprintGuard guard_;       ///< robust.footprint_guard
+  std::vector<Vec2> guarded_;  ///< robust.footprint_guard: the points its sweep is checked against
   Mode mode_{Mode::Semiautonomy};
   std::string teleop_reason_;
   bool has_last_t_{false};

@@ -192,6 +192,15 @@ struct ReadingParams {
   double failed_proximity{1.0};
 };
 
+/// Route guidance (RobustParams::route_guidance; control/route_guide.h).
+struct RouteParams {
+  double resolution_m{0.1};  ///< grid cell size
+  double radius_m{0.75};     ///< obstacles are grown by this disc before planning
+  double margin_m{8.0};      ///< the grid covers the start-goal box grown by this
+  double lookahead_m{2.0};   ///< the carrot lies this far along the route
+  double replan_s{1.0};      ///< a new route at least this often (sooner when the route is blocked)
+};
+
 /// Options beyond the study (docs/worlds.md#the-robust-controller), each off by default: with
 /// the defaults the controller is the study's, bit for bit (the paper experiments do not change).
 /// experiments/controllers/robust.yaml switches them on.
@@ -233,6 +242,20 @@ struct RobustParams {
   /// point within deadlock_clearance_m of the footprint is followed, on its own side.
   bool deadlock_follow{false};
   double deadlock_clearance_m{2.0};
+  /// Route guidance (control/route_guide.h): sub-behaviour 1 and the WaterTank steer for a point
+  /// on the shortest route over the controller's own obstacle map (MRPT occupancy grid and
+  /// wavefront planner) instead of straight for the goal. Off: the study.
+  bool route_guidance{false};
+  RouteParams route;
+  /// Footprint guard: the weighted sum is checked before it is sent. The body (grown by
+  /// footprint_guard_margin_m) is swept along the commanded arc for the time it needs to stop
+  /// (v / footprint_guard_decel_mps2 + footprint_guard_latency_s, at least that latency) against
+  /// every perceived obstacle point; a command that would touch one is replaced by the first safe
+  /// of: half the forward speed, the turn on the spot, a stop. Off: the study.
+  bool footprint_guard{false};
+  double footprint_guard_margin_m{0.1};
+  double footprint_guard_decel_mps2{1.0};
+  double footprint_guard_latency_s{0.5};
 };
 
 struct ControllerParams {

@@ -43,6 +43,7 @@ struct StepContext {
   double goal_distance_m{0.0};
   double goal_bearing_rad{0.0};    ///< goal direction relative to the heading
   bool scanner_ok{true};
+  bool routed{false};              ///< goal_* point along a route (robust.route_guidance), not straight
   double v_cap_mps{0.0};           ///< semiautonomy speed cap
   double track_eff_m{0.0};         ///< effective (slip-corrected) track
   // Set by the speed sub-behaviour's prepare():

@@ -50,6 +50,9 @@ class WaterTank {
   /// One step; returns the behaviour in force after it.
   Behaviour update(double goal_distance_m, double v_ref_mps, double dt_s, const Situation& s);
   void reset();
+  /// The goal distance it is fed changed its reference by d (a new route: control/route_guide.h):
+  /// the distances it remembers move with it, so that only progress counts.
+  void shiftDistance(double d_m);
   /// Forces a behaviour (empties the tank).
   void setBehaviour(Behaviour b, double goal_distance_m);
 

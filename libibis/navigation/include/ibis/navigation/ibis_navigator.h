@@ -83,6 +83,9 @@ class IbisNavigator : public mrpt::nav::CWaypointsNavigator {
   void initialize() override;
   /// Starts navigating to goal_W (a single waypoint, allowed distance = the controller's goal tolerance).
   void navigateTo(const Vec2& goal_W, double allowed_distance_m);
+  /// The mission's operating area (world frame) for the controller's route guidance
+  /// (control::IbisController::setOperatingArea); kept across navigations.
+  void setOperatingArea(const Vec2& min_W, const Vec2& max_W) { controller_->setOperatingArea(min_W, max_W); }
   void navigationStep() override;
   /// Hands over to the operator (teleoperation) from now on.
   void requestTeleoperation(const std::string& reason);
