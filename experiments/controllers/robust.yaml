@@ -7,43 +7,43 @@
 # seeds (each index averaged over them): 1 2 3
 # reference: study Table 1
 # fitted parameters: value [bounds] (base value)
-#   semiautonomy_speed_max_mps: 1.31345 [1, 1.6] (1.31292)
-#   speed.proximity_slowdown_m: 3.60883 [1, 8] (8)
-#   speed.proximity_speed_min: 0.495697 [0.1, 0.8] (0.551182)
-#   speed.goal_slowdown_distance_m: 4.42195 [1, 8] (5.50808)
-#   speed.obstacle_slowdown_distance_m: 6.1751 [3, 12] (8.97839)
-#   vfh.safety_distance_m: 0.209925 [0, 0.6] (0)
-#   heading.gain_per_s: 1.34254 [0.4, 2] (0.831662)
+#   semiautonomy_speed_max_mps: 1.30435 [1, 1.6] (1.31292)
+#   speed.proximity_slowdown_m: 8 [1, 8] (8)
+#   speed.proximity_speed_min: 0.540093 [0.1, 0.8] (0.551182)
+#   speed.goal_slowdown_distance_m: 5.67041 [1, 8] (5.50808)
+#   speed.obstacle_slowdown_distance_m: 8.69443 [3, 12] (8.97839)
+#   vfh.safety_distance_m: 0 [0, 0.6] (0)
+#   heading.gain_per_s: 0.884793 [0.4, 2] (0.831662)
 # residuals (relative error of the seed mean; collisions: share of seeds): base -> fitted
-#   E_m2s: +0.1696 -> +0.0025
-#   S_mps: -0.1523 -> +0.0017
-#   s_m: -0.0607 -> -0.0586
-#   T_s: +0.1261 -> -0.0299
-#   vmax_mps: -0.0787 -> -0.0212
-#   vmean_mps: -0.1650 -> -0.0285
+#   E_m2s: -0.0895 -> -0.0145
+#   S_mps: -0.0497 -> -0.0045
+#   s_m: -0.0514 -> -0.0495
+#   T_s: -0.0899 -> -0.0311
+#   vmax_mps: -0.0388 -> -0.0439
+#   vmean_mps: +0.0434 -> -0.0155
 #   collisions: +0.0000 -> +0.0000
-# cost 0.5 sum r^2: 0.052480 -> 0.002803 (best of 4 starts: start 3; 4482 closed-loop runs)
+# cost 0.5 sum r^2: 0.012294 -> 0.002909 (best of 4 starts: start 0; 1581 closed-loop runs)
 # every other value is the base controller's.
 control_rate_hz: 20
-semiautonomy_speed_max_mps: 1.3134467462248156
+semiautonomy_speed_max_mps: 1.3043526909419934
 goal_reach_tolerance_m: 0.5
 track_eff_factor: 1.4
 heading:
-  gain_per_s: 1.342535412134449
+  gain_per_s: 0.8847932952631892
   omega_max_radps: 1
 speed:
-  goal_slowdown_distance_m: 4.421946181948122
+  goal_slowdown_distance_m: 5.670413427664485
   obstacle_stop_distance_m: 1.2
-  obstacle_slowdown_distance_m: 6.175101446755534
+  obstacle_slowdown_distance_m: 8.69442736278189
   corridor_half_width_m: 0.75
   avoid_speed_share: 0.6
-  proximity_slowdown_m: 3.6088254848733476
-  proximity_speed_min: 0.49569726314383156
+  proximity_slowdown_m: 8
+  proximity_speed_min: 0.540092616249447
 vfh:
   sector_width_deg: 5
   span_deg: 90
   robot_radius_m: 0.6
-  safety_distance_m: 0.20992538210100983
+  safety_distance_m: 0
   threshold_low: 1
   threshold_high: 2
   a: 1
@@ -56,7 +56,7 @@ vfh:
   ground_tolerance_m: 0.5
   density_stop: 6
   narrow_speed_factor: 0.5
-  heading_gain_per_s: 2.237559020224082
+  heading_gain_per_s: 1.4746554921053154
   omega_max_radps: 1.6666666666666667
 braitenberg:
   ground_tolerance_m: 0.4
@@ -137,3 +137,14 @@ robust:
   overhang_backoff_mps: 0.3
   deadlock_follow: true
   deadlock_clearance_m: 2
+  route_guidance: true
+  footprint_guard: true
+  footprint_guard_margin_m: 0.1
+  footprint_guard_decel_mps2: 1
+  footprint_guard_latency_s: 0.5
+  route:
+    resolution_m: 0.1
+    radius_m: 0.75
+    margin_m: 8
+    lookahead_m: 2
+    replan_s: 1

@@ -102,8 +102,12 @@ sub_behaviours: {goal_heading: study, speed: goal_aware, vfh: goal_aware, braite
 # The robust options (robust: section; libibis/control/src/ibis_controller.cpp, water_tank.cpp):
 # obstacle memory for the scanner's blind sectors, a stalled drive (body contact anywhere) as a
 # bumper event, the DistBug leave rule of the follow behaviours, a deadlock (an overflow with
-# nothing ahead) followed on the nearest obstacle's side, and the overhang kept inside the
-# up-tilted rangefinder's minimum range (backing off instead of turning into it).
+# nothing ahead) followed on the nearest obstacle's side, the overhang kept inside the
+# up-tilted rangefinder's minimum range (backing off instead of turning into it), and route
+# guidance: sub-behaviour 1 and the WaterTank steer for a point on the shortest route over the
+# controller's own obstacle map (MRPT occupancy grid, wavefront planner; unseen cells free), and the
+# footprint guard: a command whose sweep (for the stopping time) meets a perceived or mapped
+# obstacle is replaced by half its speed, its turn on the spot, or a stop.
 robust:
   blind_memory_s: 10
   blind_memory_range_m: 3
@@ -119,3 +123,9 @@ robust:
   overhang_keep_band_m: 0.5
   overhang_sweep_margin_m: 0.15
   overhang_backoff_mps: 0.3
+  route_guidance: true
+  route: {resolution_m: 0.1, radius_m: 0.75, margin_m: 8, lookahead_m: 2, replan_s: 1}
+  footprint_guard: true
+  footprint_guard_margin_m: 0.1
+  footprint_guard_decel_mps2: 1
+  footprint_guard_latency_s: 0.5

@@ -15,8 +15,9 @@ const std::string kSrc = IBIS_SOURCE_DIR;
 
 /// World (start at the origin facing +x) + experiment with the given controller file.
 ExperimentSpec make(const test::TempDir& dir, const std::string& obstacles, const std::string& goal, double t_max_s,
-                    const std::string& controller_file) {
-  std::ofstream(dir.file("w.yaml")) << "name: w\nbounds: {x_min_m: -15, x_max_m: 25, y_min_m: -15, y_max_m: 15}\n"
+                    const std::string& controller_file,
+                    const std::string& bounds = "{x_min_m: -15, x_max_m: 25, y_min_m: -15, y_max_m: 15}") {
+  std::ofstream(dir.file("w.yaml")) << "name: w\nbounds: " << bounds << "\n"
                                        "origin: {latitude_deg: 52.2297, longitude_deg: 21.0122, height_m: 100}\n"
                                        "start: {x_m: 0, y_m: 0, yaw_deg: 0}\ngoal: "
                                     << goal << "\nobstacles: " << obstacles << "\n";
@@ -71,9 +72,33 @@ TEST(RobustRuns, GoalAwareVariantsReachAGoalBeforeADeadEnd) {
   EXPECT_FALSE(goal_aware.emergency_stop);
 }
 
+// A sparse field (a generated field world, difficulty 0: eight obstacles, the optimum 0.6 %
+// longer than the straight line), in its bounds: the robust file (route guidance and footprint
+// guard on) crosses it to the goal without a collision or an emergency stop.
+TEST(RobustRuns, TheRobustFileCrossesAFieldOnItsRoute) {
+  const test::TempDir dir("robust");
+  const char* field =
+      "[{type: box, name: box1, x_m: 11.61, y_m: -3.11, length_m: 0.33, width_m: 0.93, yaw_deg: 167.8, height_m: 1.00},"
+      " {type: box, name: box3, x_m: 5.09, y_m: 3.21, length_m: 0.96, width_m: 0.30, yaw_deg: 76.8, height_m: 1.00},"
+      " {type: cylinder, name: cylinder2, x_m: 11.51, y_m: 5.41, radius_m: 0.23, height_m: 1.00},"
+      " {type: cylinder, name: cylinder4, x_m: 2.70, y_m: 4.52, radius_m: 0.54, height_m: 1.00},"
+      " {type: cylinder, name: cylinder5, x_m: 3.85, y_m: 0.72, radius_m: 0.26, height_m: 1.00},"
+      " {type: cylinder, name: cylinder6, x_m: 12.59, y_m: -3.35, radius_m: 0.25, height_m: 1.00},"
+      " {type: cylinder, name: cylinder7, x_m: 7.72, y_m: -3.81, radius_m: 0.48, height_m: 1.00},"
+      " {type: cylinder, name: cylinder8, x_m: 11.66, y_m: 0.63, radius_m: 0.51, height_m: 1.00}]";
+  ExperimentSpec spec = make(dir, field, "{x_m: 15, y_m: 0}", 70.0, "robust.yaml",
+                             "{x_min_m: -3, x_max_m: 18, y_min_m: -7, y_max_m: 7}");
+  ASSERT_TRUE(spec.controller.robust.route_guidance) << "the robust file routes";
+  const RunResult routed = runOne(spec, spec.runs[0], RunOutputs{});
+  EXPECT_LT(routed.final_goal_distance_m, 0.6) << "at the goal (the controller stops on its estimate)";
+  EXPECT_EQ(routed.collisions, 0);
+  EXPECT_FALSE(routed.emergency_stop);
+}
+
 // The robust file is refitted to Simulation 1 (experiments/controllers/robust.yaml from
-// robust_base.yaml): the mean of the calibration's three seeds stays within 7 % of the study's
-// Table 1 on every index (the fit reports 6 %, its path length -5.9 %), without a collision.
+// robust_base.yaml): the mean of the calibration's three seeds stays within 5 % of the study's
+// Table 1 on every index (the target; the fit reports at most 4.95 %, the path length),
+// without a collision.
 TEST(RobustRuns, TheRefittedRobustFileStillReproducesTable1) {
   const ExperimentSpec spec = loadExperiment(kSrc + "/experiments/suite/sim1_robust.yaml");
   metrics::QualityIndices mean;
@@ -92,12 +117,12 @@ TEST(RobustRuns, TheRefittedRobustFileStillReproducesTable1) {
     mean.vmean_mps += r.indices.vmean_mps / kSeeds;
   }
   // Table 1 of the study (Simulation 1, every sensor healthy).
-  EXPECT_NEAR(mean.E_m2s / 8533.0, 1.0, 0.07);
-  EXPECT_NEAR(mean.S_mps / 0.284, 1.0, 0.07);
-  EXPECT_NEAR(mean.s_m / 28.2, 1.0, 0.07);
-  EXPECT_NEAR(mean.T_s / 38.8, 1.0, 0.07);
-  EXPECT_NEAR(mean.vmax_mps / 1.34, 1.0, 0.07);
-  EXPECT_NEAR(mean.vmean_mps / 0.726, 1.0, 0.07);
+  EXPECT_NEAR(mean.E_m2s / 8533.0, 1.0, 0.05);
+  EXPECT_NEAR(mean.S_mps / 0.284, 1.0, 0.05);
+  EXPECT_NEAR(mean.s_m / 28.2, 1.0, 0.05);
+  EXPECT_NEAR(mean.T_s / 38.8, 1.0, 0.05);
+  EXPECT_NEAR(mean.vmax_mps / 1.34, 1.0, 0.05);
+  EXPECT_NEAR(mean.vmean_mps / 0.726, 1.0, 0.05);
 }
 
 }  // namespace
