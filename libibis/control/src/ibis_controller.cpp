@@ -457,6 +457,7 @@ void IbisController::guideByRoute(const ControllerInput& in, StepContext& ctx) {
   ctx.routed = true;
   ctx.goal_bearing_rad = goalHeadingError(in.X_WB_estimate, g->carrot_W);
   ctx.goal_distance_m = std::max(ctx.goal_distance_m, g->remaining_m);
+  ctx.target_distance_m = (g->carrot_W - in.X_WB_estimate.position()).norm();
 }
 
 ControllerOutput IbisController::step(const ControllerInput& in) {
@@ -492,6 +493,7 @@ ControllerOutput IbisController::decide(const ControllerInput& in) {
   ctx.dt_s = dt;
   ctx.goal_distance_m = e;
   ctx.goal_bearing_rad = bearing;
+  ctx.target_distance_m = e;
   ctx.scanner_ok = scanner_ok;
   ctx.v_cap_mps = params_.semiautonomy_speed_max_mps;
   ctx.track_eff_m = track_eff_m_;

@@ -15,6 +15,10 @@
 //    stop distance): in a passage wider than the robot the door jambs seen by the front-side
 //    rangefinders make it brake into reverse and circle outside. Both wheels are raised together
 //    until the faster one is at 0, which keeps the turn and drops the reversing.
+//  - Goal-aware windows (speed, vfh and braitenberg "goal_aware"): what lies beyond the target
+//    does not count. The target is the goal, or with route guidance (robust.route_guidance) the
+//    route's carrot (StepContext::target_distance_m): beyond it the route, not the reactive laws,
+//    decides which way to go.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -46,8 +50,8 @@ double headingFactor(const StepContext& ctx, const SensorSuiteSpec& build) {
 }
 
 /// Heading-aware speed: the study's V, its forward share scaled by the heading factor.
-/// goal_aware: the obstacle factor ignores an obstacle in the path corridor beyond the goal
-/// (farther than the goal distance + the half-length + kBeyondGoalMargin_m: the front stops short
+/// goal_aware: the obstacle factor ignores an obstacle in the path corridor beyond the target
+/// (farther than the target distance + the half-length + kBeyondGoalMargin_m: the front stops short
 /// of it at the goal, where the goal factor has already slowed the robot to a crawl). The study's
 /// law slows for the end wall of a dead-end corridor behind the goal, and with the goal factor on
 /// top the robot crawls to a standstill short of the goal.
@@ -59,7 +63,7 @@ class HeadingAwareSpeed final : public SubBehaviour {
     // V itself as the study's law computes it (the WaterTank and the other slots read it).
     const double c_near_m = speedPerception(ctx, params_.speed, build_);
     const bool beyond_goal =
-        ctx.nearest_obstacle_m > ctx.goal_distance_m + build_.body.halfLength_m() + kBeyondGoalMargin_m;
+        ctx.nearest_obstacle_m > ctx.target_distance_m + build_.body.halfLength_m() + kBeyondGoalMargin_m;
     const double d_m = goal_aware_ && beyond_goal ? std::numeric_limits<double>::infinity() : ctx.nearest_obstacle_m;
     ctx.speed_mps = speedLaw(ctx.goal_distance_m, d_m, c_near_m, ctx.v_cap_mps, params_.speed);
   }
@@ -74,8 +78,8 @@ class HeadingAwareSpeed final : public SubBehaviour {
 };
 
 /// Heading-aware VFH+: the study's histogram and choice, its forward share scaled by the heading
-/// factor. goal_aware: the histogram leaves out points farther from the robot than the goal
-/// distance plus the enlargement radius (they cannot be met on the way to the goal): the study's
+/// factor. goal_aware: the histogram leaves out points farther from the robot than the target
+/// distance plus the enlargement radius (they cannot be met on the way to the target): the study's
 /// window (d_max, 6 m) puts the end wall of a dead-end corridor 1.2 m behind the goal into the goal
 /// direction, and the robot steers into the side walls instead of driving on.
 class HeadingAwareVfh final : public SubBehaviour {
@@ -89,7 +93,7 @@ class HeadingAwareVfh final : public SubBehaviour {
     const Vec2* points = ctx.points.data();
     std::size_t n = ctx.n_vfh;
     if (goal_aware_) {
-      const double window_m = ctx.goal_distance_m + params_.vfh.robot_radius_m + params_.vfh.safety_distance_m;
+      const double window_m = ctx.target_distance_m + params_.vfh.robot_radius_m + params_.vfh.safety_distance_m;
       near_.clear();
       for (std::size_t i = 0; i < ctx.n_vfh; ++i)
         if (ctx.points[i].squaredNorm() <= window_m * window_m) near_.push_back(ctx.points[i]);
@@ -110,7 +114,7 @@ class HeadingAwareVfh final : public SubBehaviour {
   std::vector<Vec2> near_;  ///< goal_aware: the points inside the goal window (reserved: no allocation per step)
 };
 
-/// goal_aware: convex hazards farther (horizontally, from their rangefinder) than the goal distance
+/// goal_aware: convex hazards farther (horizontally, from their rangefinder) than the target distance
 /// + kBeyondGoalMargin_m cannot be met on the way to the goal and do not count: the study's map
 /// brakes with a fixed turn speed on every wall within 10 m, which stops a slow robot short of a
 /// goal between two walls.
@@ -120,7 +124,7 @@ class HeadingAwareBraitenberg final : public SubBehaviour {
       : params_(r.params), build_(r.build), braitenberg_(r.braitenberg), goal_aware_(goal_aware) {}
   WheelSpeeds wheels(const StepContext& ctx, ControllerOutput&) override {
     const double v_share = ctx.avoidSpeed_mps(params_.speed) * headingFactor(ctx, build_);
-    WheelSpeeds u = goal_aware_ ? braitenberg_.wheelsWithin(v_share, ctx.goal_distance_m + kBeyondGoalMargin_m)
+    WheelSpeeds u = goal_aware_ ? braitenberg_.wheelsWithin(v_share, ctx.target_distance_m + kBeyondGoalMargin_m)
                                 : braitenberg_.wheels(v_share).u;
     const bool corridor_clear = ctx.nearest_obstacle_m > params_.speed.obstacle_stop_distance_m;
     if (corridor_clear && u.left_mps < 0.0 && u.right_mps < 0.0) {
@@ -143,16 +147,16 @@ class HeadingAwareBraitenberg final : public SubBehaviour {
 void registerRobustVariants(SubBehaviourRegistry& reg) {
   reg.add(Slot::Speed, "heading_aware", "study V; its forward share scaled to 0 as the target goes 60 deg off the heading",
           factoryOf<HeadingAwareSpeed>(false));
-  reg.add(Slot::Speed, "goal_aware", "heading_aware V whose obstacle factor ignores an obstacle beyond the goal",
+  reg.add(Slot::Speed, "goal_aware", "heading_aware V whose obstacle factor ignores an obstacle beyond the target (the goal, or the route's carrot)",
           factoryOf<HeadingAwareSpeed>(true));
   reg.add(Slot::Vfh, "heading_aware", "study VFH+; forward share scaled to 0 as the target goes 60 deg off the heading",
           factoryOf<HeadingAwareVfh>(false));
-  reg.add(Slot::Vfh, "goal_aware", "heading_aware VFH+ whose histogram ignores points beyond the goal distance + enlargement",
+  reg.add(Slot::Vfh, "goal_aware", "heading_aware VFH+ whose histogram ignores points beyond the target distance + enlargement",
           factoryOf<HeadingAwareVfh>(true));
   reg.add(Slot::Braitenberg, "heading_aware",
           "study map; forward share heading-aware, never both wheels backwards while the path corridor is clear",
           factoryOf<HeadingAwareBraitenberg>(false));
-  reg.add(Slot::Braitenberg, "goal_aware", "heading_aware map without the convex hazards beyond the goal distance",
+  reg.add(Slot::Braitenberg, "goal_aware", "heading_aware map without the convex hazards beyond the target distance",
           factoryOf<HeadingAwareBraitenberg>(true));
 }
 

@@ -97,7 +97,7 @@ TEST(RobustRuns, TheRobustFileCrossesAFieldOnItsRoute) {
 
 // The robust file is refitted to Simulation 1 (experiments/controllers/robust.yaml from
 // robust_base.yaml): the mean of the calibration's three seeds stays within 5 % of the study's
-// Table 1 on every index (the target; the fit reports at most 4.95 %, the path length),
+// Table 1 on every index (the target; the fit reports at most 4.2 %, the path length),
 // without a collision.
 TEST(RobustRuns, TheRefittedRobustFileStillReproducesTable1) {
   const ExperimentSpec spec = loadExperiment(kSrc + "/experiments/suite/sim1_robust.yaml");

@@ -44,6 +44,9 @@ struct StepContext {
   double goal_bearing_rad{0.0};    ///< goal direction relative to the heading
   bool scanner_ok{true};
   bool routed{false};              ///< goal_* point along a route (robust.route_guidance), not straight
+  /// How far the target of sub-behaviours 1 and 3 lies: the goal distance, or with a route the
+  /// distance to its carrot (what lies beyond it is the route's business, not the VFH's).
+  double target_distance_m{std::numeric_limits<double>::infinity()};  ///< (unset: nothing is beyond it)
   double v_cap_mps{0.0};           ///< semiautonomy speed cap
   double track_eff_m{0.0};         ///< effective (slip-corrected) track
   // Set by the speed sub-behaviour's prepare():
