@@ -12,12 +12,13 @@ FootprintGuard::FootprintGuard(const RobustParams& params, const BodySpec& body,
       latency_s_(params.footprint_guard_latency_s),
       half_length_m_(body.halfLength_m()),
       half_width_m_(body.halfWidth_m()),
+      half_diagonal_m_(body.halfDiagonal_m()),
       track_eff_m_(track_eff_m) {
   IBIS_CHECK(decel_mps2_ > 0.0 && track_eff_m_ > 0.0, "footprint guard: the braking and the track must be > 0");
 }
 
 double FootprintGuard::reach_m(double v_max_mps) const {
-  return std::hypot(half_length_m_, half_width_m_) + margin_m_ + v_max_mps * (v_max_mps / decel_mps2_ + latency_s_);
+  return half_diagonal_m_ + margin_m_ + v_max_mps * (v_max_mps / decel_mps2_ + latency_s_);
 }
 
 bool FootprintGuard::touches(const std::vector<Vec2>& points_B, const WheelSpeeds& u) const {

@@ -75,8 +75,7 @@ void IbisController::setOperatingArea(const Vec2& min_W, const Vec2& max_W) {
   // The route keeps the centre this far inside: the footprint's corners stay in the area when the
   // robot passes the grown border at the route's disc.
   constexpr double kAreaMargin_m = 0.1;
-  const double half_diagonal_m = std::hypot(build_.body.halfLength_m(), build_.body.halfWidth_m());
-  route_.setArea(min_W, max_W, std::max(0.0, half_diagonal_m - params_.robust.route.radius_m) + kAreaMargin_m);
+  route_.setArea(min_W, max_W, std::max(0.0, build_.body.halfDiagonal_m() - params_.robust.route.radius_m) + kAreaMargin_m);
 }
 
 void IbisController::mergeHealth(const SensorHealth& forced) {
@@ -254,7 +253,7 @@ void IbisController::keepOverhangsInsideMinRange(const Pose2& X_WB, double t_s, 
 }
 
 bool IbisController::overhangInSweep(const Pose2& X_WB) const {
-  const double reach = std::hypot(build_.body.halfLength_m(), build_.body.halfWidth_m()) +
+  const double reach = build_.body.halfDiagonal_m() +
                        params_.robust.overhang_sweep_margin_m;
   for (const RememberedHazard& m : memory_) {
     if (!m.overhang) continue;
@@ -278,8 +277,9 @@ WheelSpeeds IbisController::backOff() const {
 WheelSpeeds IbisController::guardFootprint(const Pose2& X_WB, const WheelSpeeds& u) {
   // The guarded points: this step's, and with route guidance every cell of the map within reach
   // (the blind-sector memory forgets; a wall beside a robot that dithered there does not go away).
+  if (!params_.robust.route_guidance) return guard_.guard(points_, u);
   guarded_.assign(points_.begin(), points_.end());
-  if (params_.robust.route_guidance) route_.occupiedNear(X_WB, guard_.reach_m(params_.semiautonomy_speed_max_mps), guarded_);
+  route_.occupiedNear(X_WB, guard_.reach_m(params_.semiautonomy_speed_max_mps), guarded_);
   return guard_.guard(guarded_, u);
 }
 

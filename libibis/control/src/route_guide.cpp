@@ -43,7 +43,7 @@ void RouteGuide::reset() {
   route_.clear();
   occupied_ = plans_ = 0;
   last_plan_t_s_ = -1e300;
-  blocked_ = failed_ = false;
+  blocked_ = false;
   jump_m_ = 0.0;
 }
 
@@ -114,10 +114,10 @@ void RouteGuide::occupiedNear(const Pose2& X_WB, double r_m, std::vector<Vec2>& 
       }
 }
 
-bool RouteGuide::plan(const Pose2& X_WB, const Vec2& goal_W) {
+void RouteGuide::plan(const Pose2& X_WB, const Vec2& goal_W) {
   ++plans_;
   route_.clear();
-  if (!grid_->inside(X_WB.position()) || !grid_->inside(goal_W)) return false;
+  if (!grid_->inside(X_WB.position()) || !grid_->inside(goal_W)) return;
   mrpt::nav::PlannerSimple2D planner;
   planner.occupancyThreshold = 0.5F;
   planner.minStepInReturnedPath = static_cast<float>(std::max(params_.resolution_m, 0.2));
@@ -132,14 +132,13 @@ bool RouteGuide::plan(const Pose2& X_WB, const Vec2& goal_W) {
     if (!not_found && !path.empty()) {
       route_.emplace_back(X_WB.position());
       for (const auto& q : path) route_.emplace_back(q.x, q.y);
-      return true;
+      return;
     }
   }
-  return false;
 }
 
 std::optional<RouteGuide::Guidance> RouteGuide::along(const Pose2& X_WB) const {
-  if (failed_ || route_.size() < 2) return std::nullopt;
+  if (route_.size() < 2) return std::nullopt;  // no plan yet, or the last found no route
   // The route point nearest the robot, then the carrot lookahead_m further along.
   const Vec2 here = X_WB.position();
   std::size_t k = 0;
@@ -174,7 +173,7 @@ std::optional<RouteGuide::Guidance> RouteGuide::guide(const Pose2& X_WB, const V
   jump_m_ = 0.0;
   if (t_s - last_plan_t_s_ >= params_.replan_s || blocked_) {
     const double before_m = distance(along(X_WB));
-    failed_ = !plan(X_WB, goal_W);
+    plan(X_WB, goal_W);
     last_plan_t_s_ = t_s;
     blocked_ = false;
     std::optional<Guidance> g = along(X_WB);

@@ -27,7 +27,7 @@ class FootprintGuard {
 
  private:
   double margin_m_, decel_mps2_, latency_s_;
-  double half_length_m_, half_width_m_, track_eff_m_;
+  double half_length_m_, half_width_m_, half_diagonal_m_, track_eff_m_;
 };
 
 }  // namespace ibis::control

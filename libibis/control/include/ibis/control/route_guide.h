@@ -66,7 +66,8 @@ class RouteGuide {
 
  private:
   void layOut(const Pose2& X_WB, const Vec2& goal_W);
-  bool plan(const Pose2& X_WB, const Vec2& goal_W);
+  /// A new route_ (empty when there is none).
+  void plan(const Pose2& X_WB, const Vec2& goal_W);
   [[nodiscard]] bool nearRoute(const Vec2& p_W) const;
   [[nodiscard]] std::optional<Guidance> along(const Pose2& X_WB) const;
 
@@ -80,7 +81,6 @@ class RouteGuide {
   std::size_t occupied_{0}, plans_{0};
   double last_plan_t_s_{-1e300};
   bool blocked_{false};  ///< a cell marked since the last plan lies on the route
-  bool failed_{false};   ///< the last plan found no route
   double jump_m_{0.0};
 };
 
