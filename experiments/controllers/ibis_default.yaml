@@ -15,6 +15,7 @@ speed:  # sub-behaviour 2: common speed V(goal distance, nearest obstacle)
   obstacle_stop_distance_m: 1.2  # V = 0 when the nearest obstacle ahead is this close (from the body origin); m in [0, 100]
   obstacle_slowdown_distance_m: 8  # V ramps down inside this distance (was 6: brake before the VFH swerves); > obstacle_stop_distance_m; m in [0, 100]
   corridor_half_width_m: 0.75  # half width of the path corridor (robot half width 0.425 + margin); m in (0, 10]
+  corridor_half_width_no_scanner_m: 0  # ... while the scanner is failed (0: the same); m in [0, 10]
   avoid_speed_share: 0.6  # share sigma of V carried by sub-behaviours 3 and 4; in [0, 1]
   proximity_slowdown_m: 4  # footprint clearance below which V ramps down (obstacles beside the path); m in (0, 100]
   proximity_speed_min: 0.3  # share of V kept right beside an obstacle; in [0, 1]
@@ -117,10 +118,11 @@ robust:  # options beyond the study (docs/worlds.md#the-robust-controller); the 
   deadlock_follow: false  # an overflow with nothing ahead follows the nearest obstacle on its side (the study stays in goal-seeking)
   deadlock_clearance_m: 2  # ... if one is within this of the footprint; m in (0, 100]
   route_guidance: false  # steer for a point on the shortest route over the controller's own obstacle map (MRPT grid and wavefront planner), not straight for the goal
-  footprint_guard: false  # sweep the body along each command for its stopping time; a command that touches a perceived obstacle is replaced (half speed, turn on the spot, stop)
+  footprint_guard: false  # sweep the body along each command for its stopping time; a command that touches a perceived obstacle is replaced by the nearest safe share of its speed and turn (else a creep ahead, a backward share, a stop)
   footprint_guard_margin_m: 0.1  # ... the body grown by this; m in [0, 2]
   footprint_guard_decel_mps2: 1  # ... the braking assumed for the stopping time; m/s2 in (0, 20]
   footprint_guard_latency_s: 0.5  # ... plus this (and at least this); s in [0, 10]
+  footprint_guard_creep_mps: 0  # ... creeping straight ahead at this when no forward share is safe; 0: no; m/s in [0, 1]
   route:  # the route guidance's map and planner
     resolution_m: 0.1  # grid cell size; m in [0.02, 1]
     radius_m: 0.75  # obstacles are grown by this disc before planning; m in [0, 5]

@@ -301,9 +301,10 @@ bool IbisController::driveStalled(const ControllerInput& in) {
 double IbisController::freeAlong(double bearing_rad, double cap_m) const {
   const Vec2 u(std::cos(bearing_rad), std::sin(bearing_rad));
   double free_m = cap_m;
+  const double corridor_m = params_.speed.corridorHalfWidth_m(!health_.scanner_failed);
   for (const Vec2& p : points_) {
     const double along = p.dot(u), lateral = std::fabs(u.x() * p.y() - u.y() * p.x());
-    if (along > 0.0 && along < free_m && lateral <= params_.speed.corridor_half_width_m) free_m = along;
+    if (along > 0.0 && along < free_m && lateral <= corridor_m) free_m = along;
   }
   return free_m;
 }
@@ -424,7 +425,7 @@ void IbisController::decideBehaviour(const ControllerInput& in, StepContext& ctx
   ctx.target_rad = ctx.goal_bearing_rad;
   if (beh != Behaviour::GoToGoalAvoid)
     ctx.target_rad = followDirection(followSide(beh), points_.data(), points_.size(), params_.follow,
-                                     params_.speed.corridor_half_width_m)
+                                     params_.speed.corridorHalfWidth_m(ctx.scanner_ok))
                          .direction_rad;
   else if (!ctx.scanner_ok)
     ctx.target_rad = rangefinderTarget(ctx.goal_bearing_rad, ctx.goal_distance_m);

@@ -76,7 +76,7 @@ class StudyBraitenberg final : public SubBehaviour {
 }  // namespace
 
 double speedPerception(StepContext& ctx, const SpeedParams& speed, const SensorSuiteSpec& build) {
-  ctx.nearest_obstacle_m = nearestInCorridor(ctx.points.data(), ctx.points.size(), speed.corridor_half_width_m);
+  ctx.nearest_obstacle_m = nearestInCorridor(ctx.points.data(), ctx.points.size(), speed.corridorHalfWidth_m(ctx.scanner_ok));
   // Proximity from the scanner and the remembered holes/overhangs: the live rangefinder echoes
   // already slow the robot through sub-behaviour 4's own factor f_4 (counting them twice made the
   // rangefinder-only robot, scanner failed, crawl and turn into obstacles at a tight radius).

@@ -185,33 +185,48 @@ RobustParams guardParams() {
 }
 }  // namespace
 
-// A wall 0.4 m ahead of the front face: driving on would reach it within the stopping time; the
-// turn on the spot does not, and is what the guard sends. Driving away is left alone.
-TEST(FootprintGuard, ReplacesADriveIntoAWallAheadAndLeavesOthersAlone) {
+/// The reach of the guard's sweep straight ahead: the grown front after the stopping time of v
+/// (v / decel + latency), as RobustParams documents it.
+double straightReach_m(const BodySpec& body, const RobustParams& p, double v_mps) {
+  return body.halfLength_m() + p.footprint_guard_margin_m +
+         v_mps * (v_mps / p.footprint_guard_decel_mps2 + p.footprint_guard_latency_s);
+}
+
+// A wall 0.4 m ahead of the front face: driving on at 0.8 m/s would reach it within the stopping
+// time. The guard keeps the turn and as much forward speed as stops in time (a quarter of it:
+// 0.2 m/s reaches 0.89 m < 1.05 m; half, 0.4 m/s, reaches 1.11 m). Driving away is left alone.
+TEST(FootprintGuard, KeepsTheTurnAndTheForwardShareThatStopsInTime) {
   const BodySpec body;  // 1.3 x 0.85 m
-  const FootprintGuard guard(guardParams(), body, 1.0);
-  const std::vector<Vec2> ahead = wall(body.halfLength_m() + 0.4, -1.0, 1.0);
+  const RobustParams p = guardParams();
+  const FootprintGuard guard(p, body, 1.0);
+  const double wall_x = body.halfLength_m() + 0.4;
+  const std::vector<Vec2> ahead = wall(wall_x, -1.0, 1.0);
   const WheelSpeeds forward{1.0, 1.0}, turn_forward{0.6, 1.0}, backward{-0.5, -0.5};
   EXPECT_TRUE(guard.touches(ahead, forward));
   EXPECT_FALSE(guard.touches(ahead, backward));
+  ASSERT_LT(straightReach_m(body, p, 0.2), wall_x);
+  ASSERT_GT(straightReach_m(body, p, 0.4), wall_x);
   const WheelSpeeds g = guard.guard(ahead, turn_forward);
-  EXPECT_NEAR(g.left_mps + g.right_mps, 0.0, 1e-12) << "no forward speed is safe: the turn on the spot";
+  EXPECT_NEAR(0.5 * (g.left_mps + g.right_mps), 0.25 * 0.8, 1e-12) << "a quarter of the forward speed";
   EXPECT_NEAR(g.right_mps - g.left_mps, turn_forward.right_mps - turn_forward.left_mps, 1e-12) << "the turn is kept";
+  EXPECT_FALSE(guard.touches(ahead, g));
   const WheelSpeeds b = guard.guard(ahead, backward);
   EXPECT_EQ(b.left_mps, backward.left_mps);
   EXPECT_EQ(b.right_mps, backward.right_mps);
-  // Far enough ahead for half the speed to stop in time, not the full speed.
-  const std::vector<Vec2> farther = wall(body.halfLength_m() + 1.2, -1.0, 1.0);
-  EXPECT_TRUE(guard.touches(farther, forward));
-  const WheelSpeeds h = guard.guard(farther, forward);
-  EXPECT_NEAR(h.left_mps, 0.5, 1e-12);
-  EXPECT_NEAR(h.right_mps, 0.5, 1e-12);
+  // 1.2 m ahead: three quarters of 1 m/s stop in time (1.69 m), the full speed does not (2.25 m).
+  const double farther_x = body.halfLength_m() + 1.2;
+  ASSERT_LT(straightReach_m(body, p, 0.75), farther_x);
+  ASSERT_GT(straightReach_m(body, p, 1.0), farther_x);
+  const WheelSpeeds h = guard.guard(wall(farther_x, -1.0, 1.0), forward);
+  EXPECT_NEAR(h.left_mps, 0.75, 1e-12);
+  EXPECT_NEAR(h.right_mps, 0.75, 1e-12);
 }
 
 // A wall 0.2 m beside the rear half of the right side: the turn to the left swings the rear right
-// corner into it, the turn to the right swings it away. The guard stops the first and passes the
-// second. A point already inside the margin counts against the body itself: it does not veto a
-// motion that keeps off it, only one that would touch it.
+// corner into it, the turn to the right swings it away. The guard passes the second and replaces
+// the first by a slower turn to the left whose sweep keeps off the wall. A point already inside
+// the margin does not veto a motion that keeps its distance or moves away from it, only one that
+// brings the body closer.
 TEST(FootprintGuard, TheTurnOnTheSpotSweepsTheCorners) {
   const BodySpec body;
   const FootprintGuard guard(guardParams(), body, 1.0);
@@ -221,14 +236,48 @@ TEST(FootprintGuard, TheTurnOnTheSpotSweepsTheCorners) {
   EXPECT_TRUE(guard.touches(beside, left));
   EXPECT_FALSE(guard.touches(beside, right));
   const WheelSpeeds g = guard.guard(beside, left);
-  EXPECT_EQ(g.left_mps, 0.0);
-  EXPECT_EQ(g.right_mps, 0.0);
-  const std::vector<Vec2> inside{Vec2(0.0, body.halfWidth_m() + 0.05)};  // within the 0.1 m margin, left
+  EXPECT_NEAR(g.left_mps + g.right_mps, 0.0, 1e-12) << "still on the spot";
+  EXPECT_GT(g.right_mps - g.left_mps, 0.0) << "still to the left";
+  EXPECT_LT(g.right_mps - g.left_mps, left.right_mps - left.left_mps) << "but slower";
+  EXPECT_FALSE(guard.touches(beside, g));
+  // Within the 0.1 m margin, beside the front half of the left side: it may not come closer.
+  const std::vector<Vec2> inside{Vec2(0.4, body.halfWidth_m() + 0.05)};
   EXPECT_FALSE(guard.touches(inside, WheelSpeeds{0.5, 0.5})) << "driving along it";
-  EXPECT_FALSE(guard.touches(inside, WheelSpeeds{0.3, 0.0})) << "turning right, away from it";
+  EXPECT_FALSE(guard.touches(inside, WheelSpeeds{0.3, 0.0})) << "turning right: the front swings away from it";
+  EXPECT_TRUE(guard.touches(inside, WheelSpeeds{0.0, 0.3})) << "turning left: the front swings toward it";
   const std::vector<Vec2> in_front{Vec2(body.halfLength_m() + 0.05, 0.0)};  // within the margin, ahead
   EXPECT_TRUE(guard.touches(in_front, WheelSpeeds{0.3, 0.3})) << "driving into it";
   EXPECT_FALSE(guard.touches(in_front, WheelSpeeds{-0.3, -0.3})) << "backing off it";
+}
+
+// In a passage 0.12 m wider than the body on each side (0.02 m more than the margin), a turn on
+// the spot (either way) swings the grown corners into the walls at any rate (a quarter of it turns
+// 0.1 rad in the stopping time: the grown corners move 7 cm out). With footprint_guard_creep_mps the guard creeps straight on
+// (the walls end 1 m ahead, where the turn is free); without it, it stops. Something ahead
+// vetoes the creep as well.
+TEST(FootprintGuard, CreepsOnWhereTheWallsBesideBlockEveryTurn) {
+  const BodySpec body;
+  std::vector<Vec2> passage;
+  for (double x = -2.0; x <= body.halfLength_m() + 1.0; x += 0.05)
+    for (double side : {-1.0, 1.0}) passage.emplace_back(x, side * (body.halfWidth_m() + 0.12));
+  RobustParams p = guardParams();
+  const WheelSpeeds spin_left{-0.4, 0.4}, spin_right{0.4, -0.4};
+  const FootprintGuard stopping(p, body, 1.0);
+  for (const WheelSpeeds& spin : {spin_left, spin_right}) {
+    const WheelSpeeds s = stopping.guard(passage, spin);
+    EXPECT_EQ(s.left_mps, 0.0);
+    EXPECT_EQ(s.right_mps, 0.0);
+  }
+  p.footprint_guard_creep_mps = 0.3;
+  const FootprintGuard creeping(p, body, 1.0);
+  const WheelSpeeds c = creeping.guard(passage, spin_left);
+  EXPECT_EQ(c.left_mps, 0.3);
+  EXPECT_EQ(c.right_mps, 0.3);
+  std::vector<Vec2> closed = passage;
+  for (const Vec2& q : wall(body.halfLength_m() + 0.2, -0.4, 0.4)) closed.push_back(q);
+  const WheelSpeeds d = creeping.guard(closed, spin_left);
+  EXPECT_EQ(d.left_mps, 0.0) << "a wall 0.2 m ahead: no creep";
+  EXPECT_EQ(d.right_mps, 0.0);
 }
 
 // In the controller, with route guidance: the map keeps a wall the live points no longer show,

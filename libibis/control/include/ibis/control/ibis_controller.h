@@ -121,7 +121,7 @@ class IbisController {
   /// robust.footprint_guard: u checked against this step's points and the mapped cells nearby.
   [[nodiscard]] WheelSpeeds guardFootprint(const Pose2& X_WB, const WheelSpeeds& u);
   /// Free distance along bearing in the path corridor (nearest obstacle point ahead within
-  /// speed.corridor_half_width_m of the line), up to cap_m: the one corridor test of the
+  /// speed.corridorHalfWidth_m() of the line), up to cap_m: the one corridor test of the
   /// controller (bearingClear, rangefinderTarget, the DistBug leave rule).
   [[nodiscard]] double freeAlong(double bearing_rad, double cap_m) const;
   /// Goal-heading target for the scanner-failed robot: the free direction nearest the goal bearing.

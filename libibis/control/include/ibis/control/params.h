@@ -54,6 +54,13 @@ struct SpeedParams {
   /// its path while the VFH (d_max 6 m) has not yet swerved, so it arrives slow.
   double obstacle_slowdown_distance_m{8.0};
   double corridor_half_width_m{0.75};        ///< path corridor: robot half width 0.425 + margin
+  /// The path corridor's half-width while the scanner is failed (0: corridor_half_width_m, the
+  /// study): the rangefinders' few rays see little of what lies beside the way, so a narrow
+  /// corridor tuned for the scan lets the robot graze what they miss.
+  double corridor_half_width_no_scanner_m{0.0};
+  [[nodiscard]] double corridorHalfWidth_m(bool scanner_ok) const {
+    return scanner_ok || !(corridor_half_width_no_scanner_m > 0.0) ? corridor_half_width_m : corridor_half_width_no_scanner_m;
+  }
   /// Share sigma of the forward speed carried by the avoidance sub-behaviours 3 and 4
   /// (u_2 = (1 - sigma) V, forward parts of u_3, u_4 = sigma V f_j). With c3* + c4* = 1 the
   /// nominal sum is V; a scanner failure drops the open-field speed to (1 - sigma + c4 sigma) V
@@ -250,12 +257,16 @@ struct RobustParams {
   /// Footprint guard: the weighted sum is checked before it is sent. The body (grown by
   /// footprint_guard_margin_m) is swept along the commanded arc for the time it needs to stop
   /// (v / footprint_guard_decel_mps2 + footprint_guard_latency_s, at least that latency) against
-  /// every perceived obstacle point; a command that would touch one is replaced by the first safe
-  /// of: half the forward speed, the turn on the spot, a stop. Off: the study.
+  /// every perceived obstacle point; a command that would touch one is replaced by the nearest
+  /// safe share of its speed and turn, a creep ahead, a backward share, or a stop
+  /// (control/footprint_guard.h). Off: the study.
   bool footprint_guard{false};
   double footprint_guard_margin_m{0.1};
   double footprint_guard_decel_mps2{1.0};
   double footprint_guard_latency_s{0.5};
+  /// When no forward (or standing) share of the command is safe, the guard creeps straight ahead
+  /// at this speed if that is safe, before it tries the backward shares; 0: no creep.
+  double footprint_guard_creep_mps{0.0};
 };
 
 struct ControllerParams {
