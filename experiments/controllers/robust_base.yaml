@@ -14,15 +14,16 @@ speed:
   goal_slowdown_distance_m: 5.5080849321441354
   obstacle_stop_distance_m: 1.2
   obstacle_slowdown_distance_m: 8.9783878274615745
-  corridor_half_width_m: 0.75
+  corridor_half_width_m: 0.55
+  corridor_half_width_no_scanner_m: 0.75
   avoid_speed_share: 0.59999999999999998
   proximity_slowdown_m: 8
   proximity_speed_min: 0.55118185110222351
 vfh:
   sector_width_deg: 5
   span_deg: 90
-  robot_radius_m: 0.59999999999999998
-  safety_distance_m: 0
+  robot_radius_m: 0.45
+  safety_distance_m: 0.1
   threshold_low: 1
   threshold_high: 2
   a: 1
@@ -107,7 +108,14 @@ sub_behaviours: {goal_heading: study, speed: goal_aware, vfh: goal_aware, braite
 # guidance: sub-behaviour 1 and the WaterTank steer for a point on the shortest route over the
 # controller's own obstacle map (MRPT occupancy grid, wavefront planner; unseen cells free), and the
 # footprint guard: a command whose sweep (for the stopping time) meets a perceived or mapped
-# obstacle is replaced by half its speed, its turn on the spot, or a stop.
+# obstacle is replaced by the nearest safe share of its speed and turn, a creep straight ahead, or
+# a stop.
+# The path corridor of the speed law (speed.corridor_half_width_m) and the VFH's enlargement
+# (vfh.robot_radius_m + vfh.safety_distance_m) are the body's half-width plus 0.125 m (0.55 m):
+# with the study's corridor (0.75 m) and an enlargement of 1.03 m (the former fit) a 1.6 m passage
+# reads as closed. While the scanner is failed the corridor stays 0.75 m
+# (speed.corridor_half_width_no_scanner_m): the rangefinders' rays see little beside the way
+# (docs/worlds.md#the-robust-controller).
 robust:
   blind_memory_s: 10
   blind_memory_range_m: 3
@@ -126,6 +134,7 @@ robust:
   route_guidance: true
   route: {resolution_m: 0.1, radius_m: 0.75, margin_m: 8, lookahead_m: 2, replan_s: 1}
   footprint_guard: true
-  footprint_guard_margin_m: 0.1
+  footprint_guard_margin_m: 0.15
   footprint_guard_decel_mps2: 1
   footprint_guard_latency_s: 0.5
+  footprint_guard_creep_mps: 0.3
