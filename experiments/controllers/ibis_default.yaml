@@ -12,6 +12,7 @@ heading:  # sub-behaviour 1: turn toward the goal bearing
   omega_max_radps: 1  # saturation of omega (was 0.8: turn back to the goal line between obstacles); rad/s in (0, 20]
 speed:  # sub-behaviour 2: common speed V(goal distance, nearest obstacle)
   goal_slowdown_distance_m: 3  # V ramps down linearly inside this goal distance; m in (0, 100]
+  goal_speed_factor_min: 0  # ... but the goal factor is at least this (0: down to 0 at the goal); in [0, 1]
   obstacle_stop_distance_m: 1.2  # V = 0 when the nearest obstacle ahead is this close (from the body origin); m in [0, 100]
   obstacle_slowdown_distance_m: 8  # V ramps down inside this distance (was 6: brake before the VFH swerves); > obstacle_stop_distance_m; m in [0, 100]
   corridor_half_width_m: 0.75  # half width of the path corridor (robot half width 0.425 + margin); m in (0, 10]

@@ -88,6 +88,7 @@ std::vector<io::Field<P>> motionRows() {
       real<P>(IBIS_FIELD(P, heading.omega_max_radps), "rad/s", Range::above(0, 20), "saturation of omega (was 0.8: turn back to the goal line between obstacles)"),
       section<P>("speed", "sub-behaviour 2: common speed V(goal distance, nearest obstacle)"),
       real<P>(IBIS_FIELD(P, speed.goal_slowdown_distance_m), "m", pos, "V ramps down linearly inside this goal distance").calib(1.0, 8.0),
+      real<P>(IBIS_FIELD(P, speed.goal_speed_factor_min), "", share, "... but the goal factor is at least this (0: down to 0 at the goal)"),
       real<P>(IBIS_FIELD(P, speed.obstacle_stop_distance_m), "m", dist, "V = 0 when the nearest obstacle ahead is this close (from the body origin)"),
       real<P>(IBIS_FIELD(P, speed.obstacle_slowdown_distance_m), "m", dist, "V ramps down inside this distance (was 6: brake before the VFH swerves); > obstacle_stop_distance_m").calib(3.0, 12.0),
       real<P>(IBIS_FIELD(P, speed.corridor_half_width_m), "m", Range::above(0, 10), "half width of the path corridor (robot half width 0.425 + margin)"),

@@ -7,7 +7,7 @@
 namespace ibis::control {
 
 double goalSpeedFactor(double e_m, const SpeedParams& p) {
-  return std::clamp(e_m / p.goal_slowdown_distance_m, 0.0, 1.0);
+  return std::clamp(e_m / p.goal_slowdown_distance_m, p.goal_speed_factor_min, 1.0);
 }
 
 double obstacleSpeedFactor(double d_m, const SpeedParams& p) {

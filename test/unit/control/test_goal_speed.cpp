@@ -58,6 +58,23 @@ TEST(Speed, FullInTheOpenReducedNearGoalAndObstacles) {
   EXPECT_DOUBLE_EQ(u.left_mps, u.right_mps);
 }
 
+// The goal ramp's floor (speed.goal_speed_factor_min): off, V falls linearly to 0 at the goal;
+// with a floor of 0.5 it keeps half the speed inside half the slowdown distance, and the ramp
+// above it is the study's. The obstacle and proximity factors still apply on top.
+TEST(Speed, TheGoalRampsFloorKeepsTheLastMetresMoving) {
+  SpeedParams p;  // goal slowdown 3 m
+  p.goal_slowdown_distance_m = 3.0;
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_NEAR(speedLaw(0.6, inf, 1.4, p), 1.4 * 0.2, 1e-12);  // 0.6 / 3
+  p.goal_speed_factor_min = 0.5;
+  EXPECT_NEAR(goalSpeedFactor(0.6, p), 0.5, 1e-12);
+  EXPECT_NEAR(goalSpeedFactor(0.0, p), 0.5, 1e-12);
+  EXPECT_NEAR(goalSpeedFactor(2.4, p), 0.8, 1e-12);  // above the floor: the study's ramp
+  EXPECT_DOUBLE_EQ(goalSpeedFactor(20.0, p), 1.0);
+  EXPECT_NEAR(speedLaw(0.6, inf, 1.4, p), 1.4 * 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(speedLaw(0.6, 1.0, 1.4, p), 0.0) << "an obstacle inside the stop distance still stops it";
+}
+
 TEST(Speed, NearestObstacleOnlyInThePathCorridor) {
   const Vec2 pts[] = {{3.0, 0.5}, {2.0, 1.0}, {-1.0, 0.0}, {5.0, -0.7}, {1.5, -0.76}};
   EXPECT_DOUBLE_EQ(nearestInCorridor(pts, 5, 0.75), 3.0);

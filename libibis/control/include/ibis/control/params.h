@@ -49,6 +49,11 @@ struct HeadingParams {
 /// Sub-behaviour 2: common speed V(goal distance, nearest obstacle distance).
 struct SpeedParams {
   double goal_slowdown_distance_m{3.0};      ///< V ramps down linearly inside this goal distance
+  /// The goal ramp's floor: V's goal factor is at least this (0: the study, down to 0 at the goal).
+  /// The linear ramp makes the last metres an exponential crawl (goal distance e shrinks at
+  /// V(e) proportional to e), which near walls, where the proximity factor slows the robot too,
+  /// outlasts the time limit 0.5 m from the goal.
+  double goal_speed_factor_min{0.0};
   double obstacle_stop_distance_m{1.2};      ///< V = 0 when the nearest obstacle ahead is this close (from body origin)
   /// V ramps down inside this distance. 8 m (was 6): the robot starts braking for an obstacle on
   /// its path while the VFH (d_max 6 m) has not yet swerved, so it arrives slow.
