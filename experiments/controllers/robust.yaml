@@ -7,37 +7,38 @@
 # seeds (each index averaged over them): 1 2 3
 # reference: study Table 1
 # fitted parameters: value [bounds] (base value)
-#   semiautonomy_speed_max_mps: 1.37098 [1, 1.6] (1.31292)
-#   speed.proximity_slowdown_m: 7.39945 [1, 8] (8)
-#   speed.proximity_speed_min: 0.390773 [0.1, 0.8] (0.551182)
-#   speed.goal_slowdown_distance_m: 5.46173 [1, 8] (5.50808)
+#   semiautonomy_speed_max_mps: 1.34161 [1, 1.6] (1.31292)
+#   speed.proximity_slowdown_m: 5.22558 [1, 8] (8)
+#   speed.proximity_speed_min: 0.344636 [0.1, 0.8] (0.551182)
+#   speed.goal_slowdown_distance_m: 6.82891 [1, 8] (5.50808)
 #   speed.obstacle_slowdown_distance_m: 3 [3, 12] (8.97839)
 # residuals (relative error of the seed mean; collisions: share of seeds): base -> fitted
-#   E_m2s: -0.1224 -> +0.0048
-#   S_mps: -0.0258 -> -0.0055
-#   s_m: -0.0499 -> -0.0471
-#   T_s: -0.0985 -> -0.0232
-#   vmax_mps: -0.0375 -> +0.0051
-#   vmean_mps: +0.0550 -> -0.0234
+#   E_m2s: -0.1225 -> +0.0052
+#   S_mps: -0.1506 -> +0.0006
+#   s_m: -0.0499 -> -0.0495
+#   T_s: -0.1338 -> -0.0270
+#   vmax_mps: -0.0375 -> +0.0046
+#   vmean_mps: +0.0981 -> -0.0220
 #   collisions: +0.0000 -> +0.0000
-# cost 0.5 sum r^2: 0.016133 -> 0.001693 (best of 4 starts: start 1; 3468 closed-loop runs)
+# cost 0.5 sum r^2: 0.034564 -> 0.001856 (best of 4 starts: start 3; 2355 closed-loop runs)
 # every other value is the base controller's.
 control_rate_hz: 20
-semiautonomy_speed_max_mps: 1.3709816220035058
+semiautonomy_speed_max_mps: 1.3416105535341174
 goal_reach_tolerance_m: 0.5
 track_eff_factor: 1.4
 heading:
   gain_per_s: 0.8316617579785774
   omega_max_radps: 1
 speed:
-  goal_slowdown_distance_m: 5.461734009755607
+  goal_slowdown_distance_m: 6.828912599096932
+  goal_speed_factor_min: 0.3
   obstacle_stop_distance_m: 1.2
   obstacle_slowdown_distance_m: 3
   corridor_half_width_m: 0.55
   corridor_half_width_no_scanner_m: 0.75
   avoid_speed_share: 0.6
-  proximity_slowdown_m: 7.399447603961258
-  proximity_speed_min: 0.3907734380790431
+  proximity_slowdown_m: 5.225580438040534
+  proximity_speed_min: 0.34463616938775365
 vfh:
   sector_width_deg: 5
   span_deg: 90

@@ -12,6 +12,7 @@ heading:
   omega_max_radps: 1
 speed:
   goal_slowdown_distance_m: 5.5080849321441354
+  goal_speed_factor_min: 0.3
   obstacle_stop_distance_m: 1.2
   obstacle_slowdown_distance_m: 8.9783878274615745
   corridor_half_width_m: 0.55
