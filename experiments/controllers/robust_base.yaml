@@ -115,7 +115,9 @@ sub_behaviours: {goal_heading: study, speed: goal_aware, vfh: goal_aware, braite
 # (vfh.robot_radius_m + vfh.safety_distance_m) are the body's half-width plus 0.125 m (0.55 m):
 # with the study's corridor (0.75 m) and an enlargement of 1.03 m (the former fit) a 1.6 m passage
 # reads as closed. While the scanner is failed the corridor stays 0.75 m
-# (speed.corridor_half_width_no_scanner_m): the rangefinders' rays see little beside the way
+# (speed.corridor_half_width_no_scanner_m): the rangefinders' rays see little beside the way.
+# The goal ramp keeps 30 % of the speed to the goal (speed.goal_speed_factor_min; the study's
+# linear ramp to 0 makes the last metres a crawl that outlasts the time limit beside walls)
 # (docs/worlds.md#the-robust-controller).
 robust:
   blind_memory_s: 10
