@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "ibis/control/speed.h"
 #include "ibis/core/error.h"
 
 namespace ibis::control {
@@ -35,9 +36,7 @@ bool FootprintGuard::touches(const std::vector<Vec2>& points_B, const WheelSpeed
   const double horizon_s = std::fabs(v) / decel_mps2_ + latency_s_;
   const bool turning = std::fabs(omega) > 1e-9;
   auto inside = [](const Vec2& q, double hl, double hw) { return std::fabs(q.x()) <= hl && std::fabs(q.y()) <= hw; };
-  auto gap = [&](const Vec2& q) {  // distance from q to the body rectangle
-    return std::hypot(std::max(0.0, std::fabs(q.x()) - half_length_m_), std::max(0.0, std::fabs(q.y()) - half_width_m_));
-  };
+  auto gap = [&](const Vec2& q) { return footprintGap_m(q, half_length_m_, half_width_m_); };
   constexpr double kStep_s = 0.05;
   constexpr double kCloserTolerance_m = 0.005;  // the sweep's arc steps, not a motion toward the point
   for (const Vec2& p : points_B) {

@@ -267,8 +267,7 @@ WheelSpeeds IbisController::backOff() const {
   const double hl = build_.body.halfLength_m(), hw = build_.body.halfWidth_m();
   constexpr double kRearClearance_m = 0.3;
   for (const Vec2& p : points_)
-    if (p.x() < 0.0 &&
-        std::hypot(std::max(0.0, std::fabs(p.x()) - hl), std::max(0.0, std::fabs(p.y()) - hw)) < kRearClearance_m)
+    if (p.x() < 0.0 && footprintGap_m(p, hl, hw) < kRearClearance_m)
       return {};
   const double v = params_.robust.overhang_backoff_mps;
   return {-v, -v};
@@ -383,7 +382,7 @@ int IbisController::nearestHazardSide(double* clearance_m) const {
   int side = 0;
   for (const Vec2& p : points_) {
     if (p.x() < -hl) continue;
-    const double c = std::hypot(std::max(0.0, std::fabs(p.x()) - hl), std::max(0.0, std::fabs(p.y()) - hw));
+    const double c = footprintGap_m(p, hl, hw);
     if (c < best) {
       best = c;
       side = p.y() >= 0.0 ? 1 : -1;

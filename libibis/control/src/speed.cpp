@@ -33,8 +33,7 @@ double nearestClearance(const Vec2* pts, std::size_t n, double hl_m, double hw_m
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
     if (pts[i].x() < 0.0) continue;
-    const double dx = std::max(0.0, pts[i].x() - hl_m), dy = std::max(0.0, std::fabs(pts[i].y()) - hw_m);
-    best = std::min(best, std::hypot(dx, dy));
+    best = std::min(best, footprintGap_m(pts[i], hl_m, hw_m));
   }
   return best;
 }

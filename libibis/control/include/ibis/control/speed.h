@@ -1,6 +1,6 @@
 #pragma once
 /// Sub-behaviour 2: the common speed (docs/study.md#4-the-reconstruction-in-ibis). The speed law
-///   V = V_cap * g(e) * h(d),  g = clip(e / goal_slowdown, 0, 1),
+///   V = V_cap * g(e) * h(d),  g = clip(e / goal_slowdown, goal_speed_factor_min (0), 1),
 ///   h = clip((d - stop) / (slowdown - stop), 0, 1)   (h = 1 when nothing is in range)
 /// gives the full cap far from the goal with no obstacle in sensor range, and ramps down near the
 /// goal and near obstacles. d is the nearest obstacle in the robot's path corridor (scanner
@@ -12,6 +12,8 @@
 /// with sigma = avoid_speed_share and f_j in [0, 1] their own clearance factors. With the nominal
 /// weights (c2 = 1, c3 + c4 = 1) and a clear field the sum is V = V_cap; a failed sensor lowers
 /// c3 + c4 and so the top speed, as the study intends.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 #include "ibis/control/controller.h"
@@ -36,6 +38,10 @@ namespace ibis::control {
 
 /// Smallest distance from the footprint rectangle [-hl, hl] x [-hw, hw] (body frame) to a point
 /// with x_B >= 0 (beside or ahead; points behind the centre do not slow the robot); +inf if none.
+/// Distance from p_B (body frame) to the body rectangle half_length_m x half_width_m (0 inside).
+[[nodiscard]] inline double footprintGap_m(const Vec2& p_B, double half_length_m, double half_width_m) {
+  return std::hypot(std::max(0.0, std::fabs(p_B.x()) - half_length_m), std::max(0.0, std::fabs(p_B.y()) - half_width_m));
+}
 [[nodiscard]] double nearestClearance(const Vec2* points_B, std::size_t n, double half_length_m, double half_width_m);
 /// Nearest obstacle ahead in the corridor |y_B| <= half_width, x_B > 0: min x_B (+inf if none).
 [[nodiscard]] double nearestInCorridor(const Vec2* points_B, std::size_t n, double half_width_m);
