@@ -124,6 +124,9 @@ robust:  # options beyond the study (docs/worlds.md#the-robust-controller); the 
   footprint_guard_decel_mps2: 1  # ... the braking assumed for the stopping time; m/s2 in (0, 20]
   footprint_guard_latency_s: 0.5  # ... plus this (and at least this); s in [0, 10]
   footprint_guard_creep_mps: 0  # ... creeping straight ahead at this when no forward share is safe; 0: no; m/s in [0, 1]
+  recovery_after_s: 0  # not moved for this long in semiautonomy: drive the first safe recovery move (0: off); s in [0, 1000]
+  recovery_hold_s: 2  # ... for this long; s in (0, 100]
+  recovery_speed_mps: 0.3  # ... at this wheel speed; m/s in (0, 2]
   route:  # the route guidance's map and planner
     resolution_m: 0.1  # grid cell size; m in [0.02, 1]
     radius_m: 0.75  # obstacles are grown by this disc before planning; m in [0, 5]

@@ -141,3 +141,6 @@ robust:
   footprint_guard_decel_mps2: 1
   footprint_guard_latency_s: 0.5
   footprint_guard_creep_mps: 0.3
+  recovery_after_s: 1
+  recovery_hold_s: 2
+  recovery_speed_mps: 0.3

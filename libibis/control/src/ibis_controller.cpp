@@ -59,6 +59,8 @@ void IbisController::reset() {
   std::fill(overhang_near_.begin(), overhang_near_.end(), 0);
   last_command_ = WheelSpeeds{};
   stall_since_s_ = -1.0;
+  still_since_s_ = -1.0;
+  recovery_until_s_ = -1.0;
   backing_off_ = false;
   route_.reset();
   mode_ = Mode::Semiautonomy;
@@ -273,13 +275,45 @@ WheelSpeeds IbisController::backOff() const {
   return {-v, -v};
 }
 
-WheelSpeeds IbisController::guardFootprint(const Pose2& X_WB, const WheelSpeeds& u) {
-  // The guarded points: this step's, and with route guidance every cell of the map within reach
-  // (the blind-sector memory forgets; a wall beside a robot that dithered there does not go away).
-  if (!params_.robust.route_guidance) return guard_.guard(points_, u);
+const std::vector<Vec2>& IbisController::guardedPoints(const Pose2& X_WB) {
+  // This step's points, and with route guidance every cell of the map within reach (the
+  // blind-sector memory forgets; a wall beside a robot that dithered there does not go away).
+  if (!params_.robust.route_guidance) return points_;
   guarded_.assign(points_.begin(), points_.end());
   route_.occupiedNear(X_WB, guard_.reach_m(params_.semiautonomy_speed_max_mps), guarded_);
-  return guard_.guard(guarded_, u);
+  return guarded_;
+}
+
+WheelSpeeds IbisController::guardFootprint(const Pose2& X_WB, const WheelSpeeds& u) {
+  return guard_.guard(guardedPoints(X_WB), u);
+}
+
+WheelSpeeds IbisController::recover(const ControllerInput& in, double target_rad, const WheelSpeeds& u) {
+  const RobustParams& rp = params_.robust;
+  constexpr double kStillWheel_mps = 0.05;
+  if (in.t_s >= recovery_until_s_) {
+    const bool still = in.sensors != nullptr && in.sensors->odometry.t_s >= 0.0 &&
+                       std::fabs(in.sensors->odometry.left_wheel_mps) < kStillWheel_mps &&
+                       std::fabs(in.sensors->odometry.right_wheel_mps) < kStillWheel_mps;
+    if (!still) {
+      still_since_s_ = -1.0;
+      return u;
+    }
+    if (still_since_s_ < 0.0) still_since_s_ = in.t_s;
+    if (in.t_s - still_since_s_ < rp.recovery_after_s) return u;
+    recovery_until_s_ = in.t_s + rp.recovery_hold_s;
+    still_since_s_ = -1.0;
+  }
+  // Toward the target's side first (s = +1: left, a turn with u_R > u_L), then away from it.
+  const double e = rp.recovery_speed_mps;
+  auto sided = [](double s, double a, double b) { return s > 0.0 ? WheelSpeeds{a, b} : WheelSpeeds{b, a}; };
+  const std::vector<Vec2>& pts = guardedPoints(in.X_WB_estimate);
+  for (const double s : {target_rad >= 0.0 ? 1.0 : -1.0, target_rad >= 0.0 ? -1.0 : 1.0}) {
+    const WheelSpeeds moves[] = {sided(s, 0.0, e), sided(s, -e, e), {e, e}, sided(s, -e, 0.0), {-e, -e}};
+    for (const WheelSpeeds& m : moves)
+      if (!guard_.touches(pts, m)) return m;
+  }
+  return {};
 }
 
 bool IbisController::driveStalled(const ControllerInput& in) {
@@ -507,6 +541,7 @@ ControllerOutput IbisController::decide(const ControllerInput& in) {
   if (params_.robust.footprint_guard) out.command = guardFootprint(in.X_WB_estimate, out.command);
   backing_off_ = params_.robust.overhang_keep && overhangInSweep(in.X_WB_estimate);
   if (backing_off_) out.command = backOff();
+  if (params_.robust.recovery_after_s > 0.0) out.command = recover(in, ctx.target_rad, out.command);
   return out;
 }
 

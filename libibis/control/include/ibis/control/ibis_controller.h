@@ -118,8 +118,14 @@ class IbisController {
   [[nodiscard]] bool overhangInSweep(const Pose2& X_WB) const;
   /// Straight back at robust.overhang_backoff_mps (0 with an obstacle close behind).
   [[nodiscard]] WheelSpeeds backOff() const;
+  /// The points the footprint guard checks: this step's, and with route guidance every mapped
+  /// cell within its reach (in guarded_).
+  const std::vector<Vec2>& guardedPoints(const Pose2& X_WB);
   /// robust.footprint_guard: u checked against this step's points and the mapped cells nearby.
   [[nodiscard]] WheelSpeeds guardFootprint(const Pose2& X_WB, const WheelSpeeds& u);
+  /// robust.recovery_after_s: u, or while a recovery runs the first safe recovery move toward
+  /// the side of target_rad (body frame).
+  [[nodiscard]] WheelSpeeds recover(const ControllerInput& in, double target_rad, const WheelSpeeds& u);
   /// Free distance along bearing in the path corridor (nearest obstacle point ahead within
   /// speed.corridorHalfWidth_m() of the line), up to cap_m: the one corridor test of the
   /// controller (bearingClear, rangefinderTarget, the DistBug leave rule).
@@ -163,6 +169,8 @@ class IbisController {
   std::vector<char> overhang_near_;       ///< per rangefinder: saw an overhang near its minimum range last step
   WheelSpeeds last_command_;              ///< the command of the previous step (stall detection)
   double stall_since_s_{-1.0};            ///< start of the current stall (< 0: none)
+  double still_since_s_{-1.0};            ///< robust.recovery_after_s: since when the wheels stand (< 0: moving)
+  double recovery_until_s_{-1.0};         ///< ... a recovery runs until then
   bool backing_off_{false};
   RouteGuide route_;  ///< robust.route_guidance: own obstacle map and route
   FootprintGuard guard_;       ///< robust.footprint_guard

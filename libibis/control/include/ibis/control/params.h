@@ -272,6 +272,18 @@ struct RobustParams {
   /// When no forward (or standing) share of the command is safe, the guard creeps straight ahead
   /// at this speed if that is safe, before it tries the backward shares; 0: no creep.
   double footprint_guard_creep_mps{0.0};
+  /// Recovery, as a navigation stack's recovery behaviours: when the robot has not moved (both
+  /// wheel encoders below 0.05 m/s) for recovery_after_s in semiautonomy, whatever holds it (the
+  /// goal heading and the VFH turning opposite ways and cancelling, the guard allowing only a
+  /// creep of a turn, the Braitenberg map braking into a wall behind), it drives for
+  /// recovery_hold_s the first safe move (by the footprint guard's sweep) of a fixed list at
+  /// recovery_speed_mps: pivot forward toward the target, turn on the spot toward it, straight
+  /// ahead, back while turning toward it, straight back, then the same away from it; nothing
+  /// safe: a stop. The target is sub-behaviour 1's (the route's carrot with route guidance).
+  /// 0: off (the study).
+  double recovery_after_s{0.0};
+  double recovery_hold_s{2.0};
+  double recovery_speed_mps{0.3};
 };
 
 struct ControllerParams {
