@@ -108,6 +108,8 @@ void IbisController::requestSemiautonomy() {
   teleop_reason_.clear();
   vfh_.reset();
   tank_.reset();
+  still_since_s_ = -1.0;  // the recovery's clock starts again: standing under teleoperation does not count
+  recovery_until_s_ = -1.0;
 }
 
 bool IbisController::bearingClear(double bearing_rad, double e_m, bool scanner_ok) const {

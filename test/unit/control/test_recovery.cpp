@@ -141,3 +141,29 @@ TEST(Recovery, TurnsTowardTheTargetsSideFirst) {
   ASSERT_TRUE(isRecoveryMove(first, 0.3));
   EXPECT_GT(first.left_mps, first.right_mps) << "a right turn";
 }
+
+// Standing under teleoperation does not count: back in semiautonomy the recovery waits its full
+// recovery_after_s again.
+TEST(Recovery, TheClockStartsAgainAfterTeleoperation) {
+  Pocket world;
+  const ControllerParams p = recoveryParams(1.0);
+  IbisController c(p, world.build);
+  const double dt = 1.0 / p.control_rate_hz;
+  int k = 0;
+  for (; k <= 16; ++k) {  // 0.8 s standing in semiautonomy
+    world.standAt(k * dt);
+    EXPECT_FALSE(isRecoveryMove(c.step(world.in).command, 0.3));
+  }
+  c.requestTeleoperation("test");
+  for (; k <= 40; ++k) {  // 1.2 s standing under teleoperation
+    world.standAt(k * dt);
+    EXPECT_EQ(c.step(world.in).mode, Mode::Teleoperation);
+  }
+  c.requestSemiautonomy();
+  int first = -1;
+  for (; k <= 80; ++k) {
+    world.standAt(k * dt);
+    if (first < 0 && isRecoveryMove(c.step(world.in).command, 0.3)) first = k;
+  }
+  EXPECT_EQ(first, 41 + 20) << "1 s after the return to semiautonomy, not at once";
+}
