@@ -20,6 +20,7 @@ speed:  # sub-behaviour 2: common speed V(goal distance, nearest obstacle)
   avoid_speed_share: 0.6  # share sigma of V carried by sub-behaviours 3 and 4; in [0, 1]
   proximity_slowdown_m: 4  # footprint clearance below which V ramps down (obstacles beside the path); m in (0, 100]
   proximity_speed_min: 0.3  # share of V kept right beside an obstacle; in [0, 1]
+  passage_side_gap_m: 0  # obstacles beside the body on both sides within this of its sides: a passage, no proximity factor (0: off); m in [0, 5]
 vfh:  # sub-behaviour 3: modified VFH+ on the scanner beams
   sector_width_deg: 5  # histogram sector width; deg in (0, 30]
   span_deg: 90  # histogram covers body directions [-span, +span]; 2 span a multiple of the sector; deg in (0, 180]

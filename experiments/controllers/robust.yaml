@@ -39,6 +39,7 @@ speed:
   avoid_speed_share: 0.6
   proximity_slowdown_m: 5.225580438040534
   proximity_speed_min: 0.34463616938775365
+  passage_side_gap_m: 1.5
 vfh:
   sector_width_deg: 5
   span_deg: 90

@@ -20,6 +20,7 @@ speed:
   avoid_speed_share: 0.59999999999999998
   proximity_slowdown_m: 8
   proximity_speed_min: 0.55118185110222351
+  passage_side_gap_m: 1.5
 vfh:
   sector_width_deg: 5
   span_deg: 90

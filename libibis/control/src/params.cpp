@@ -96,6 +96,7 @@ std::vector<io::Field<P>> motionRows() {
       real<P>(IBIS_FIELD(P, speed.avoid_speed_share), "", share, "share sigma of V carried by sub-behaviours 3 and 4").calib(0.3, 0.9),
       real<P>(IBIS_FIELD(P, speed.proximity_slowdown_m), "m", pos, "footprint clearance below which V ramps down (obstacles beside the path)").calib(1.0, 8.0),
       real<P>(IBIS_FIELD(P, speed.proximity_speed_min), "", share, "share of V kept right beside an obstacle").calib(0.1, 0.8),
+      real<P>(IBIS_FIELD(P, speed.passage_side_gap_m), "m", Range::closed(0, 5), "obstacles beside the body on both sides within this of its sides: a passage, no proximity factor (0: off)"),
       section<P>("vfh", "sub-behaviour 3: modified VFH+ on the scanner beams"),
       angle<P>("vfh.sector_width_deg", IBIS_MEMBER(P, vfh.sector_width_rad), Range::above(0, 30), "histogram sector width"),
       angle<P>("vfh.span_deg", IBIS_MEMBER(P, vfh.span_rad), Range::above(0, 180), "histogram covers body directions [-span, +span]; 2 span a multiple of the sector"),

@@ -43,6 +43,17 @@ WheelSpeeds speedWheels(double v_mps, const SpeedParams& p) {
   return {u, u};
 }
 
+bool inPassage(const Vec2* pts, std::size_t n, double hl_m, double hw_m, double side_gap_m) {
+  bool left = false, right = false;
+  for (std::size_t i = 0; i < n && !(left && right); ++i) {
+    const Vec2& p = pts[i];
+    if (std::fabs(p.x()) > hl_m) continue;
+    left = left || (p.y() > hw_m && p.y() - hw_m <= side_gap_m);
+    right = right || (p.y() < -hw_m && -p.y() - hw_m <= side_gap_m);
+  }
+  return left && right;
+}
+
 double nearestInCorridor(const Vec2* pts, std::size_t n, double half_width_m) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i)

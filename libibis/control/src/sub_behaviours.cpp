@@ -1,5 +1,6 @@
 // The registered sub-behaviour variants. "study" in each slot is the reconstruction documented
 // in goal_heading.h, speed.h, vfh.h and braitenberg.h.
+#include <limits>
 #include <stdexcept>
 
 #include "ibis/control/braitenberg.h"
@@ -80,7 +81,10 @@ double speedPerception(StepContext& ctx, const SpeedParams& speed, const SensorS
   // Proximity from the scanner and the remembered holes/overhangs: the live rangefinder echoes
   // already slow the robot through sub-behaviour 4's own factor f_4 (counting them twice made the
   // rangefinder-only robot, scanner failed, crawl and turn into obstacles at a tight radius).
-  return nearestClearance(ctx.points.data(), ctx.n_vfh, build.body.halfLength_m(), build.body.halfWidth_m());
+  const double hl = build.body.halfLength_m(), hw = build.body.halfWidth_m();
+  if (speed.passage_side_gap_m > 0.0 && inPassage(ctx.points.data(), ctx.n_vfh, hl, hw, speed.passage_side_gap_m))
+    return std::numeric_limits<double>::infinity();
+  return nearestClearance(ctx.points.data(), ctx.n_vfh, hl, hw);
 }
 
 double studySpeed(StepContext& ctx, const SpeedParams& speed, const SensorSuiteSpec& build) {

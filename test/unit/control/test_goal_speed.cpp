@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "ibis/control/goal_heading.h"
 #include "ibis/control/speed.h"
@@ -73,6 +74,26 @@ TEST(Speed, TheGoalRampsFloorKeepsTheLastMetresMoving) {
   EXPECT_DOUBLE_EQ(goalSpeedFactor(20.0, p), 1.0);
   EXPECT_NEAR(speedLaw(0.6, inf, 1.4, p), 1.4 * 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(speedLaw(0.6, 1.0, 1.4, p), 0.0) << "an obstacle inside the stop distance still stops it";
+}
+
+// speed.passage_side_gap_m: walls beside the body on both sides (a 1.9 m corridor: 0.525 m from
+// each side) make a passage; one wall alone, a wall farther than the gap, or points only ahead
+// or behind the body's length do not.
+TEST(Speed, APassageNeedsObstaclesBesideTheBodyOnBothSides) {
+  const double hl = 0.65, hw = 0.425;
+  std::vector<Vec2> left, right;
+  for (int i = -10; i <= 10; ++i) {
+    left.emplace_back(0.1 * i, 0.95);
+    right.emplace_back(0.1 * i, -0.95);
+  }
+  std::vector<Vec2> both = left;
+  both.insert(both.end(), right.begin(), right.end());
+  EXPECT_TRUE(inPassage(both.data(), both.size(), hl, hw, 0.6));
+  EXPECT_FALSE(inPassage(both.data(), both.size(), hl, hw, 0.5)) << "0.525 m from each side";
+  EXPECT_FALSE(inPassage(left.data(), left.size(), hl, hw, 1.5)) << "one side only";
+  const std::vector<Vec2> ahead_behind{{1.0, 0.9}, {-1.0, -0.9}};
+  EXPECT_FALSE(inPassage(ahead_behind.data(), ahead_behind.size(), hl, hw, 1.5)) << "not beside the body";
+  EXPECT_FALSE(inPassage(both.data(), 0, hl, hw, 1.5));
 }
 
 TEST(Speed, NearestObstacleOnlyInThePathCorridor) {

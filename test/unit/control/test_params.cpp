@@ -128,7 +128,7 @@ TEST(ControllerParamsTest, TableRangesHoldTheDefaults) {
       EXPECT_TRUE(f.calibration.contains(f.get(def))) << f.key;
     }
   }
-  EXPECT_EQ(numeric, 104);  // counted in params.h: top 5, heading 2, speed 9, vfh 18, braitenberg 13, weights 4,
+  EXPECT_EQ(numeric, 105);  // counted in params.h: top 5, heading 2, speed 10, vfh 18, braitenberg 13, weights 4,
                            // water_tank 9, follow 8 + 4 weights, detection 8, readings 2, robust 17, robust.route 5
   EXPECT_EQ(calibratable, 11);  // the calibration catalogue of calibration.h
 }

@@ -1,6 +1,7 @@
 // The candidate readings' sub-behaviour variants (docs/readings.md), against hand-computed values.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -154,3 +155,25 @@ TEST(Readings, OverridesApplyOnTheBase) {
 }
 
 }  // namespace
+
+// speed.passage_side_gap_m in the study's speed law: along a 1.9 m corridor (walls 0.525 m from
+// each side of the body) the proximity factor holds V at (0.3 + 0.7 x 0.525 / 4) of the cap; in
+// a passage it is left out and V is the cap (the walls lie outside the 0.75 m path corridor).
+TEST(Readings, InAPassageTheWallsBesideDoNotSlowTheStudysSpeedLaw) {
+  Fixture f;
+  for (int i = -20; i <= 60; ++i) {
+    f.points.emplace_back(0.1 * i, 0.95);
+    f.points.emplace_back(0.1 * i, -0.95);
+  }
+  auto run = [&f]() {
+    StepContext ctx = f.context();
+    ctx.n_vfh = f.points.size();
+    return studySpeed(ctx, f.params.speed, f.build);
+  };
+  EXPECT_NEAR(run(), 1.4 * (0.3 + 0.7 * 0.525 / 4.0), 1e-9);
+  f.params.speed.passage_side_gap_m = 1.0;
+  EXPECT_DOUBLE_EQ(run(), 1.4);
+  f.points.erase(std::remove_if(f.points.begin(), f.points.end(), [](const Vec2& p) { return p.y() < 0.0; }),
+                 f.points.end());
+  EXPECT_NEAR(run(), 1.4 * (0.3 + 0.7 * 0.525 / 4.0), 1e-9) << "one wall: no passage";
+}

@@ -81,6 +81,12 @@ struct SpeedParams {
   /// more it slows", vmax / mean = 1.85).
   double proximity_slowdown_m{4.0};
   double proximity_speed_min{0.3};
+  /// In a passage, obstacle points beside the body (along its length) on both sides, each within
+  /// this of its side: the proximity factor is left out (the walls beside cannot be met by driving
+  /// on; the path corridor's term still brakes for what is ahead, the footprint guard for the
+  /// turns). Along a 1.6-1.9 m corridor the proximity factor alone held the robot at 0.4 of its
+  /// cap. 0: off (the study).
+  double passage_side_gap_m{0.0};
 };
 
 /// Sub-behaviour 3: modified VFH+ on the raw scanner beams (docs/study.md#44-sub-behaviour-3-modified-vfh-on-the-101-beams).

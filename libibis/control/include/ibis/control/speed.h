@@ -43,6 +43,10 @@ namespace ibis::control {
   return std::hypot(std::max(0.0, std::fabs(p_B.x()) - half_length_m), std::max(0.0, std::fabs(p_B.y()) - half_width_m));
 }
 [[nodiscard]] double nearestClearance(const Vec2* points_B, std::size_t n, double half_length_m, double half_width_m);
+/// A passage: points beside the body (|x_B| <= half_length) on its left and on its right, each
+/// within side_gap_m of that side.
+[[nodiscard]] bool inPassage(const Vec2* points_B, std::size_t n, double half_length_m, double half_width_m,
+                             double side_gap_m);
 /// Nearest obstacle ahead in the corridor |y_B| <= half_width, x_B > 0: min x_B (+inf if none).
 [[nodiscard]] double nearestInCorridor(const Vec2* points_B, std::size_t n, double half_width_m);
 
