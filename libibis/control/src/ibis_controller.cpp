@@ -286,11 +286,8 @@ const std::vector<Vec2>& IbisController::guardedPoints(const Pose2& X_WB) {
   return guarded_;
 }
 
-WheelSpeeds IbisController::guardFootprint(const Pose2& X_WB, const WheelSpeeds& u) {
-  return guard_.guard(guardedPoints(X_WB), u);
-}
-
-WheelSpeeds IbisController::recover(const ControllerInput& in, double target_rad, const WheelSpeeds& u) {
+WheelSpeeds IbisController::recover(const ControllerInput& in, double target_rad, const WheelSpeeds& u,
+                                    const std::vector<Vec2>& guarded_B) {
   const RobustParams& rp = params_.robust;
   constexpr double kStillWheel_mps = 0.05;
   if (in.t_s >= recovery_until_s_) {
@@ -306,15 +303,14 @@ WheelSpeeds IbisController::recover(const ControllerInput& in, double target_rad
     recovery_until_s_ = in.t_s + rp.recovery_hold_s;
     still_since_s_ = -1.0;
   }
-  // Toward the target's side first (s = +1: left, a turn with u_R > u_L), then away from it.
-  const double e = rp.recovery_speed_mps;
-  auto sided = [](double s, double a, double b) { return s > 0.0 ? WheelSpeeds{a, b} : WheelSpeeds{b, a}; };
-  const std::vector<Vec2>& pts = guardedPoints(in.X_WB_estimate);
-  for (const double s : {target_rad >= 0.0 ? 1.0 : -1.0, target_rad >= 0.0 ? -1.0 : 1.0}) {
-    const WheelSpeeds moves[] = {sided(s, 0.0, e), sided(s, -e, e), {e, e}, sided(s, -e, 0.0), {-e, -e}};
-    for (const WheelSpeeds& m : moves)
-      if (!guard_.touches(pts, m)) return m;
-  }
+  // Toward the target's side first (s = +1: left, a turn with u_R > u_L), then the turning moves
+  // away from it (the straight ones have been tried).
+  const double e = rp.recovery_speed_mps, s = target_rad >= 0.0 ? 1.0 : -1.0;
+  auto sided = [](double side, double a, double b) { return side > 0.0 ? WheelSpeeds{a, b} : WheelSpeeds{b, a}; };
+  const WheelSpeeds moves[] = {sided(s, 0.0, e),  sided(s, -e, e),  {e, e},           sided(s, -e, 0.0),
+                               {-e, -e},          sided(-s, 0.0, e), sided(-s, -e, e), sided(-s, -e, 0.0)};
+  for (const WheelSpeeds& m : moves)
+    if (!guard_.touches(guarded_B, m)) return m;
   return {};
 }
 
@@ -540,10 +536,13 @@ ControllerOutput IbisController::decide(const ControllerInput& in) {
   decideBehaviour(in, ctx, out);
   for (std::size_t j = 0; j < sub_.size(); ++j) out.sub_behaviour[j] = sub_[j]->wheels(ctx, out);
   out.command = weightedSum(out);
-  if (params_.robust.footprint_guard) out.command = guardFootprint(in.X_WB_estimate, out.command);
+  const bool recovery = params_.robust.recovery_after_s > 0.0;
+  // The guard's points (with route guidance: the mapped cells in reach), gathered once per step.
+  const std::vector<Vec2>* guarded = params_.robust.footprint_guard || recovery ? &guardedPoints(in.X_WB_estimate) : nullptr;
+  if (params_.robust.footprint_guard) out.command = guard_.guard(*guarded, out.command);
   backing_off_ = params_.robust.overhang_keep && overhangInSweep(in.X_WB_estimate);
   if (backing_off_) out.command = backOff();
-  if (params_.robust.recovery_after_s > 0.0) out.command = recover(in, ctx.target_rad, out.command);
+  if (recovery) out.command = recover(in, ctx.target_rad, out.command, *guarded);
   return out;
 }
 

@@ -121,11 +121,10 @@ class IbisController {
   /// The points the footprint guard checks: this step's, and with route guidance every mapped
   /// cell within its reach (in guarded_).
   const std::vector<Vec2>& guardedPoints(const Pose2& X_WB);
-  /// robust.footprint_guard: u checked against this step's points and the mapped cells nearby.
-  [[nodiscard]] WheelSpeeds guardFootprint(const Pose2& X_WB, const WheelSpeeds& u);
-  /// robust.recovery_after_s: u, or while a recovery runs the first safe recovery move toward
-  /// the side of target_rad (body frame).
-  [[nodiscard]] WheelSpeeds recover(const ControllerInput& in, double target_rad, const WheelSpeeds& u);
+  /// robust.recovery_after_s: u, or while a recovery runs the first move safe against guarded_B
+  /// (guardedPoints), toward the side of target_rad (body frame) first.
+  [[nodiscard]] WheelSpeeds recover(const ControllerInput& in, double target_rad, const WheelSpeeds& u,
+                                    const std::vector<Vec2>& guarded_B);
   /// Free distance along bearing in the path corridor (nearest obstacle point ahead within
   /// speed.corridorHalfWidth_m() of the line), up to cap_m: the one corridor test of the
   /// controller (bearingClear, rangefinderTarget, the DistBug leave rule).
